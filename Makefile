@@ -1,0 +1,94 @@
+# lgsim - build, test, demo, bench, deps, install.
+#   make          build/lgsim, build/liblgsim.a, build/liblgrender.a
+#   make demo     set up and run the HL-20 one-wheel landing demo
+#   make test     set up, build and run every cmocka test
+#   make test SAN=1   the same with -fsanitize=address,undefined
+#   make bench    benchmarks (speed figures, never asserted in tests)
+#   make deps     install missing Debian packages (apt-get as root, else print the sudo line)
+
+CC      ?= gcc
+BUILD   ?= build
+CSTD     = -std=c11 -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE
+WARN     = -Wall -Wextra -Wpedantic -Wmissing-prototypes
+OPT     ?= -O2 -g
+ifeq ($(SAN),1)
+  BUILD := build-san
+  OPT   := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+endif
+CAIRO_CFLAGS = $(shell pkg-config --cflags cairo 2>/dev/null)
+CFLAGS  += $(CSTD) $(WARN) $(OPT) -Isrc -Irender $(CAIRO_CFLAGS)
+LDLIBS   = -lode -lccd -lconfig -lm
+RENDER_LDLIBS = -lOSMesa -lpng -lcairo -lpthread
+TEST_LDLIBS   = -lcmocka
+
+DEB_PACKAGES = libode-dev libccd-dev libcmocka-dev libpng-dev libconfig-dev libosmesa6-dev libcairo2-dev
+
+LIB_SRC    = $(wildcard src/laws/*.c src/model/*.c src/sim/*.c src/io/*.c src/study/*.c)
+LIB_OBJ    = $(LIB_SRC:%.c=$(BUILD)/%.o)
+RENDER_SRC = $(wildcard render/*.c)
+RENDER_OBJ = $(RENDER_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC   = $(wildcard tests/test_*.c)
+TEST_BIN   = $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+BENCH_SRC  = $(wildcard tests/bench/bench_*.c)
+BENCH_BIN  = $(BENCH_SRC:tests/bench/%.c=$(BUILD)/bench/%)
+PREFIX    ?= /usr/local
+
+.PHONY: all deps demo test bench install clean check-deps
+all: $(BUILD)/lgsim
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -MMD -MP -c $< -o $@
+
+$(BUILD)/liblgsim.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/liblgrender.a: $(RENDER_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/lgsim: $(BUILD)/src/main.o $(BUILD)/liblgsim.a $(BUILD)/liblgrender.a
+	$(CC) $(CFLAGS) $^ -o $@ $(LDLIBS) $(RENDER_LDLIBS)
+
+$(BUILD)/tests/%: tests/%.c $(BUILD)/liblgsim.a $(BUILD)/liblgrender.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $< -o $@ $(BUILD)/liblgsim.a $(BUILD)/liblgrender.a $(TEST_LDLIBS) $(LDLIBS) $(RENDER_LDLIBS)
+
+$(BUILD)/bench/%: tests/bench/%.c $(BUILD)/liblgsim.a $(BUILD)/liblgrender.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $< -o $@ $(BUILD)/liblgsim.a $(BUILD)/liblgrender.a $(LDLIBS) $(RENDER_LDLIBS)
+
+# Install what is missing: apt-get as root, else print the exact sudo line.
+deps:
+	@missing=""; for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -z "$$missing" ]; then exit 0; fi; \
+	if [ "$$(id -u)" = 0 ]; then echo "installing:$$missing"; \
+	  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing >/dev/null || \
+	  { apt-get update >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; }; \
+	else echo "missing packages; run:  sudo apt-get install -y$$missing"; exit 1; fi
+
+demo: deps
+	$(MAKE) --no-print-directory $(BUILD)/lgsim
+	./$(BUILD)/lgsim run scenarios/hl20_one_wheel_10kN.cfg
+
+# Tests run from the repository root; each binary prints cmocka's summary.
+test: deps
+	$(MAKE) --no-print-directory $(TEST_BIN) $(BUILD)/lgsim
+	@fail=0; for t in $(TEST_BIN); do echo "== $$t"; LGSIM_BIN=./$(BUILD)/lgsim ./$$t || fail=1; done; \
+	if [ $$fail = 0 ]; then echo "ALL TESTS PASSED"; else echo "SOME TESTS FAILED"; exit 1; fi
+
+bench: deps
+	$(MAKE) --no-print-directory $(BENCH_BIN) $(BUILD)/lgsim
+	@for b in $(BENCH_BIN); do echo "== $$b"; LGSIM_BIN=./$(BUILD)/lgsim ./$$b || exit 1; done
+
+install: $(BUILD)/lgsim
+	install -d $(PREFIX)/bin $(PREFIX)/lib $(PREFIX)/include
+	install -m 755 $(BUILD)/lgsim $(PREFIX)/bin/lgsim
+	install -m 644 $(BUILD)/liblgsim.a $(PREFIX)/lib/
+	install -m 644 src/lgsim.h $(PREFIX)/include/
+
+clean:
+	rm -rf build build-san out
+
+-include $(LIB_OBJ:.o=.d) $(RENDER_OBJ:.o=.d) $(BUILD)/src/main.d

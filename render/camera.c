@@ -1,0 +1,203 @@
+/* camera.c - matrix helpers (no GLU) and the camera presets.
+ * World axes are earth axes, z down, so "up" for the camera is -z. Cameras
+ * follow their target in translation only; the eye keeps a fixed height above
+ * the surface so vertical motion (a drop) reads against the horizon. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lg_render_internal.h"
+
+void lgr_mat_perspective(double m[16], double fovy_deg, double aspect, double zn, double zf)
+{
+    double f = 1.0 / tan(fovy_deg * M_PI / 360.0);
+    memset(m, 0, 16 * sizeof *m);
+    m[0] = f / aspect;
+    m[5] = f;
+    m[10] = (zf + zn) / (zn - zf);
+    m[11] = -1;
+    m[14] = 2 * zf * zn / (zn - zf);
+}
+
+static void cross(const double a[3], const double b[3], double o[3])
+{
+    o[0] = a[1] * b[2] - a[2] * b[1];
+    o[1] = a[2] * b[0] - a[0] * b[2];
+    o[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void normalize(double v[3])
+{
+    double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (n > 0) { v[0] /= n; v[1] /= n; v[2] /= n; }
+}
+
+void lgr_mat_lookat(double m[16], const double eye[3], const double at[3], const double up[3])
+{
+    double f[3] = { at[0] - eye[0], at[1] - eye[1], at[2] - eye[2] }, s[3], u[3];
+    normalize(f);
+    cross(f, up, s);
+    normalize(s);
+    cross(s, f, u);
+    memset(m, 0, 16 * sizeof *m);
+    m[0] = s[0]; m[4] = s[1]; m[8] = s[2];
+    m[1] = u[0]; m[5] = u[1]; m[9] = u[2];
+    m[2] = -f[0]; m[6] = -f[1]; m[10] = -f[2];
+    m[12] = -(s[0] * eye[0] + s[1] * eye[1] + s[2] * eye[2]);
+    m[13] = -(u[0] * eye[0] + u[1] * eye[1] + u[2] * eye[2]);
+    m[14] = f[0] * eye[0] + f[1] * eye[1] + f[2] * eye[2];
+    m[15] = 1;
+}
+
+void lgr_mat_mul(double out[16], const double a[16], const double b[16])
+{
+    double r[16];
+    for (int c = 0; c < 4; c++)
+        for (int rw = 0; rw < 4; rw++) {
+            double acc = 0;
+            for (int k = 0; k < 4; k++)
+                acc += a[k * 4 + rw] * b[c * 4 + k];
+            r[c * 4 + rw] = acc;
+        }
+    memcpy(out, r, sizeof r);
+}
+
+void lgr_quat_rotate(const double q[4], const double v[3], double out[3])
+{
+    /* v' = v + 2w (u x v) + 2 u x (u x v), u = (x, y, z) */
+    double u[3] = { q[1], q[2], q[3] }, t[3], t2[3];
+    cross(u, v, t);
+    for (int i = 0; i < 3; i++) t[i] *= 2;
+    cross(u, t, t2);
+    for (int i = 0; i < 3; i++)
+        out[i] = v[i] + q[0] * t[i] + t2[i];
+}
+
+void lgr_pose_matrix(const double p[3], const double q[4], double m[16])
+{
+    double w = q[0], x = q[1], y = q[2], z = q[3];
+    m[0] = 1 - 2 * (y * y + z * z); m[4] = 2 * (x * y - w * z);     m[8] = 2 * (x * z + w * y);
+    m[1] = 2 * (x * y + w * z);     m[5] = 1 - 2 * (x * x + z * z); m[9] = 2 * (y * z - w * x);
+    m[2] = 2 * (x * z - w * y);     m[6] = 2 * (y * z + w * x);     m[10] = 1 - 2 * (x * x + y * y);
+    m[3] = m[7] = m[11] = 0;
+    m[12] = p[0]; m[13] = p[1]; m[14] = p[2]; m[15] = 1;
+}
+
+/* The point the airframe cameras follow: airframe origin, else the mean of all bodies. */
+static void airframe_point(const lgrScene *s, const lgrFrame *f, double p[3])
+{
+    p[0] = p[1] = 0;
+    p[2] = s->surface_height_m - 1.5;
+    if (s->airframe_body >= 0 && f->pose[s->airframe_body].valid) {
+        memcpy(p, f->pose[s->airframe_body].p, 3 * sizeof *p);
+        return;
+    }
+    int n = 0;
+    double acc[3] = { 0, 0, 0 };
+    for (int i = 0; i < s->nbodies; i++)
+        if (f->pose[i].valid) {
+            for (int k = 0; k < 3; k++) acc[k] += f->pose[i].p[k];
+            n++;
+        }
+    if (n)
+        for (int k = 0; k < 3; k++) p[k] = acc[k] / n;
+}
+
+int lgr_camera_setup(const lgrScene *s, const lgrFrame *f, const char *spec,
+                     int width, int height, double fov_override_deg,
+                     lgrCamera *cam, char *err, size_t errlen)
+{
+    memset(cam, 0, sizeof *cam);
+    snprintf(cam->name, sizeof cam->name, "%s", spec);
+    /* a scene.json camera refers to a preset plus optional offsets */
+    const lgrCameraDef *def = NULL;
+    for (int i = 0; i < s->ncameras; i++)
+        if (strcmp(s->cameras[i].name, spec) == 0)
+            def = &s->cameras[i];
+    const char *preset = def ? def->preset : spec;
+
+    double L = s->af_length_m > 0 ? s->af_length_m : 8.0;
+    double ground = s->surface_height_m;
+    double P[3], eye[3], tgt[3];
+    airframe_point(s, f, P);
+    memcpy(tgt, P, sizeof tgt);
+    double fov = 35;
+
+    if (strcmp(preset, "chase") == 0) {
+        eye[0] = P[0] - 1.6 * L; eye[1] = P[1] - 0.55 * L; eye[2] = ground - 0.55 * L;
+        tgt[0] += 0.1 * L;
+        fov = 40;
+    } else if (strcmp(preset, "side") == 0) {
+        eye[0] = P[0]; eye[1] = P[1] - 2.0 * L; eye[2] = ground - 0.2 * L;
+        tgt[2] = 0.5 * (P[2] + ground);   /* between CG and surface: gear in view */
+        fov = 35;
+    } else if (strcmp(preset, "front") == 0) {
+        eye[0] = P[0] + 2.0 * L; eye[1] = P[1] + 0.25 * L; eye[2] = ground - 0.3 * L;
+        tgt[2] = 0.5 * (P[2] + ground);
+        fov = 35;
+    } else if (strncmp(preset, "gear:", 5) == 0) {
+        int gi = lgr_gear_index(s, preset + 5);
+        if (gi < 0) {
+            lgr_seterr(err, errlen, "camera %s: no gear named '%s'", spec, preset + 5);
+            return -1;
+        }
+        int wb = s->gears[gi].wheel_body;
+        double r = 0.35;
+        if (wb >= 0 && f->pose[wb].valid) {
+            memcpy(tgt, f->pose[wb].p, sizeof tgt);
+            r = s->bodies[wb].radius_m;
+        } else {   /* no wheel: mean of the gear's bodies */
+            int n = 0;
+            double acc[3] = { 0, 0, 0 };
+            for (int i = 0; i < s->nbodies; i++)
+                if (strcmp(s->bodies[i].gear, preset + 5) == 0 && f->pose[i].valid) {
+                    for (int k = 0; k < 3; k++) acc[k] += f->pose[i].p[k];
+                    n++;
+                }
+            if (n)
+                for (int k = 0; k < 3; k++) tgt[k] = acc[k] / n;
+        }
+        /* look from the gear's own side (left gears from the left) */
+        double side = (tgt[1] - P[1]) > 0.05 ? 1.0 : -1.0;
+        double d = fmax(3.0, 10.0 * r);
+        tgt[2] -= 0.15 * d;   /* lift the aim point so the strut is in frame */
+        eye[0] = tgt[0] + 0.45 * d; eye[1] = tgt[1] + side * d; eye[2] = ground - 0.45 * d;
+        fov = 40;
+    } else {
+        lgr_seterr(err, errlen, "unknown camera '%s' (chase, side, front, gear:<name>)", spec);
+        return -1;
+    }
+    if (def) {
+        if (def->has_eye)
+            for (int k = 0; k < 3; k++) eye[k] = P[k] + def->eye_offset_m[k];
+        if (def->has_target)
+            for (int k = 0; k < 3; k++) tgt[k] = P[k] + def->target_offset_m[k];
+        if (def->fov_deg > 0) fov = def->fov_deg;
+    }
+    if (fov_override_deg > 0)
+        fov = fov_override_deg;
+    memcpy(cam->eye, eye, sizeof eye);
+    memcpy(cam->target, tgt, sizeof tgt);
+    cam->up[0] = 0; cam->up[1] = 0; cam->up[2] = -1;
+    cam->fov_deg = fov;
+    cam->znear = 0.1;
+    cam->zfar = 3000;
+    cam->width = width;
+    cam->height = height;
+    lgr_mat_perspective(cam->proj, fov, (double)width / height, cam->znear, cam->zfar);
+    lgr_mat_lookat(cam->view, cam->eye, cam->target, cam->up);
+    return 0;
+}
+
+int lgr_camera_project(const lgrCamera *cam, const double p[3], double *px, double *py)
+{
+    double m[16], c[4];
+    lgr_mat_mul(m, cam->proj, cam->view);
+    for (int r = 0; r < 4; r++)
+        c[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+    if (c[3] <= 1e-9)
+        return 0;
+    *px = (c[0] / c[3] + 1) * 0.5 * cam->width;
+    *py = (1 - c[1] / c[3]) * 0.5 * cam->height;
+    return 1;
+}

@@ -1,0 +1,179 @@
+/* lg_render_internal.h - shared pieces of the renderer (not installed).
+ * Exposed so the tests can use the same camera math and loaders. */
+#ifndef LG_RENDER_INTERNAL_H
+#define LG_RENDER_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "lg_render.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+void lgr_seterr(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+char *lgr_read_file(const char *path, size_t *len);   /* malloc'd, NUL terminated */
+int lgr_mkdirs(const char *path);                       /* mkdir -p */
+
+/* ---- json.c: a tiny DOM parser (objects, arrays, strings, numbers, literals) */
+typedef enum lgJsonType {
+    lg_json_null, lg_json_bool, lg_json_number, lg_json_string, lg_json_array, lg_json_object
+} lgJsonType;
+
+typedef struct lgJson {
+    lgJsonType type;
+    double number;          /* number, or 0/1 for bool */
+    char *string;           /* string value */
+    char *key;              /* member name when inside an object */
+    struct lgJson *items;   /* array elements / object members */
+    int n;
+} lgJson;
+
+lgJson *lg_json_parse(const char *text, char *err, size_t errlen);
+void lg_json_free(lgJson *v);
+const lgJson *lg_json_get(const lgJson *obj, const char *key);   /* NULL if absent */
+double lg_json_number_or(const lgJson *obj, const char *key, double def);
+const char *lg_json_string_or(const lgJson *obj, const char *key, const char *def);
+
+/* ---- csv.c: numeric table with a header row */
+typedef struct lgCsv {
+    int ncols, nrows;
+    char **names;
+    double *data;           /* row major, nrows x ncols; empty/unparsable = NaN */
+} lgCsv;
+
+lgCsv *lg_csv_load(const char *path, char *err, size_t errlen);
+void lg_csv_free(lgCsv *c);
+int lg_csv_col(const lgCsv *c, const char *name);                 /* -1 if absent */
+static inline double lg_csv_at(const lgCsv *c, int row, int col)
+{
+    return c->data[(size_t)row * (size_t)c->ncols + (size_t)col];
+}
+
+/* ---- scene.c: scene.json and states.csv */
+#define LGR_NAME 96
+typedef enum lgrShape { lgr_shape_none, lgr_shape_airframe, lgr_shape_cylinder,
+                        lgr_shape_box, lgr_shape_wheel, lgr_shape_sphere } lgrShape;
+
+typedef struct lgrBody {
+    char name[LGR_NAME], role[32], gear[LGR_NAME];
+    lgrShape shape;
+    double radius_m, length_m, width_m, size_m[3], axis[3];
+    int col[7];              /* states.csv columns x y z qw qx qy qz, -1 if absent */
+} lgrBody;
+
+typedef struct lgrGear {
+    char name[LGR_NAME];
+    int wheel_body;          /* index into bodies, -1 if none */
+    /* states.csv columns, -1 if absent */
+    int act_a[3], act_b[3], contact[3], force[3], stroke, angle, bearing;
+} lgrGear;
+
+typedef struct lgrCameraDef {    /* a camera listed in scene.json */
+    char name[LGR_NAME], preset[LGR_NAME];
+    double fov_deg;
+    bool has_eye, has_target;
+    double eye_offset_m[3], target_offset_m[3];
+} lgrCameraDef;
+
+typedef struct lgrScene {
+    char scenario[LGR_NAME], model[LGR_NAME], surface_kind[32];
+    double surface_height_m, friction;
+    double af_length_m, af_span_m, af_height_m, af_nose_x_m;
+    int airframe_body;       /* -1 if none */
+    lgrBody *bodies; int nbodies;
+    lgrGear *gears; int ngears;
+    lgrCameraDef *cameras; int ncameras;
+    lgCsv *states;           /* NULL until lgr_scene_load_states */
+} lgrScene;
+
+int lgr_scene_load(const char *run_dir, lgrScene *s, char *err, size_t errlen);
+void lgr_scene_free(lgrScene *s);
+int lgr_gear_index(const lgrScene *s, const char *name);
+
+typedef struct lgrPose { double p[3], q[4]; bool valid; } lgrPose;
+typedef struct lgrGearState {
+    double act_a[3], act_b[3], contact[3], force[3];
+    double stroke_m, angle_deg, bearing_n;
+    bool has_act, has_contact, has_force;
+} lgrGearState;
+
+typedef struct lgrFrame {
+    double t_s;
+    lgrPose *pose;           /* nbodies */
+    lgrGearState *gear;      /* ngears */
+} lgrFrame;
+
+int lgr_frame_alloc(const lgrScene *s, lgrFrame *f);
+void lgr_frame_free(lgrFrame *f);
+/* Poses at time t: positions lerped, quaternions slerped between rows. */
+void lgr_frame_sample(const lgrScene *s, double t, lgrFrame *f);
+
+/* ---- camera.c: column-major 4x4 matrices as OpenGL expects */
+typedef struct lgrCamera {
+    char name[LGR_NAME];
+    double eye[3], target[3], up[3];
+    double fov_deg, znear, zfar;
+    int width, height;
+    double view[16], proj[16];
+} lgrCamera;
+
+void lgr_mat_perspective(double m[16], double fovy_deg, double aspect, double zn, double zf);
+void lgr_mat_lookat(double m[16], const double eye[3], const double at[3], const double up[3]);
+void lgr_mat_mul(double out[16], const double a[16], const double b[16]);
+void lgr_quat_rotate(const double q[4], const double v[3], double out[3]);
+void lgr_pose_matrix(const double p[3], const double q[4], double m[16]);
+
+/* Sets up camera `spec` ("chase", "side", "front", "gear:<name>" or a
+ * scene.json camera name) for frame f. */
+int lgr_camera_setup(const lgrScene *s, const lgrFrame *f, const char *spec,
+                     int width, int height, double fov_override_deg,
+                     lgrCamera *cam, char *err, size_t errlen);
+/* World point to pixel (x right, y down, top-left origin); 0 if behind. */
+int lgr_camera_project(const lgrCamera *cam, const double p[3], double *px, double *py);
+
+/* ---- mesh.c: triangle soups with per-vertex normal and colour */
+typedef struct lgrMesh {
+    int n, cap;              /* vertices (3 per triangle) */
+    float *v;                /* n * 9: position, normal, rgb */
+} lgrMesh;
+
+void lgr_mesh_free(lgrMesh *m);
+void lgr_mesh_tri(lgrMesh *m, const double a[3], const double b[3], const double c[3],
+                  const float rgb[3]);   /* flat normal */
+void lgr_mesh_vertex(lgrMesh *m, const double p[3], const double nrm[3], const float rgb[3]);
+/* Shapes along the local z axis, centred on the origin. */
+void lgr_mesh_cylinder(lgrMesh *m, double r, double len, int seg, const float rgb[3]);
+void lgr_mesh_box(lgrMesh *m, const double size[3], const float rgb[3]);
+void lgr_mesh_wheel(lgrMesh *m, double r, double width, int seg);
+void lgr_mesh_sphere(lgrMesh *m, double r, int seg, const float rgb[3]);
+void lgr_mesh_airframe(lgrMesh *m, double length, double span, double height, double nose_x);
+/* Rotate mesh so local z maps onto `axis`. */
+void lgr_mesh_align_z(lgrMesh *m, const double axis[3]);
+
+/* ---- gl_draw.c: the OSMesa context and the scene drawing */
+typedef struct lgrGL lgrGL;
+lgrGL *lgr_gl_create(const lgrScene *s, int width, int height, int samples,
+                     char *err, size_t errlen);
+void lgr_gl_destroy(lgrGL *g);
+/* Draws one frame and reads it back as BGRA, bottom row first. */
+void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera *cam,
+                 const lgRenderOptions *o, unsigned char *bgra_out);
+
+/* ---- png_writer.c */
+/* 32-bit pixels, either RGBA or BGRA/BGRX (cairo's little-endian layout);
+ * bottom_up reverses the rows. Written as 8-bit RGB. */
+int lgr_png_write(const char *path, const unsigned char *px, int w, int h, int stride,
+                  bool bgr, bool bottom_up, int level, int filter);
+
+/* ---- overlay.c: cairo text over the finished frame (cairo ARGB32 layout) */
+void lgr_overlay_draw(unsigned char *bgra, int w, int h, int stride,
+                      const lgrScene *s, const lgrFrame *f, const char *camera);
+
+/* ---- plot.c helpers shared with the tests */
+void lgr_gear_colour(const char *gear, int index, double rgb[3]);
+
+#endif

@@ -1,0 +1,67 @@
+/* overlay.c - text over the finished frame with cairo: time, scenario and a
+ * per-gear table (stroke, strut angle, bearing load). */
+#include <cairo.h>
+#include <math.h>
+#include <stdio.h>
+
+#include "lg_render_internal.h"
+
+static void panel(cairo_t *cr, double x, double y, double w, double h)
+{
+    cairo_set_source_rgba(cr, 0.05, 0.07, 0.10, 0.62);
+    cairo_rectangle(cr, x, y, w, h);
+    cairo_fill(cr);
+}
+
+static void text(cairo_t *cr, double x, double y, const char *s)
+{
+    cairo_move_to(cr, x, y);
+    cairo_show_text(cr, s);
+}
+
+void lgr_overlay_draw(unsigned char *bgra, int w, int h, int stride,
+                      const lgrScene *s, const lgrFrame *f, const char *camera)
+{
+    cairo_surface_t *surf = cairo_image_surface_create_for_data(bgra, CAIRO_FORMAT_RGB24, w, h, stride);
+    cairo_t *cr = cairo_create(surf);
+    double fs = fmax(10.0, h / 40.0), lh = 1.35 * fs, pad = 0.6 * fs;
+    char line[256];
+
+    cairo_select_font_face(cr, "DejaVu Sans Mono", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, fs);
+    panel(cr, pad, pad, 24 * fs, 2 * lh + pad);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    snprintf(line, sizeof line, "%s%s%s", s->scenario, s->model[0] ? "  " : "", s->model);
+    text(cr, 1.6 * pad, pad + lh, line);
+    snprintf(line, sizeof line, "t = %7.3f s   [%s]", f->t_s, camera);
+    text(cr, 1.6 * pad, pad + 2 * lh, line);
+
+    if (s->ngears > 0) {
+        cairo_select_font_face(cr, "DejaVu Sans Mono", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+        double tw = 38 * fs * 0.62 + 2 * pad, th = (s->ngears + 1) * lh + pad;
+        double x0 = pad, y0 = h - pad - th;
+        panel(cr, x0, y0, tw, th);
+        cairo_set_source_rgb(cr, 0.85, 0.88, 0.92);
+        snprintf(line, sizeof line, "%-11s %8s %8s %9s", "gear", "stroke", "angle", "bearing");
+        text(cr, x0 + pad, y0 + lh, line);
+        for (int i = 0; i < s->ngears; i++) {
+            const lgrGearState *g = &f->gear[i];
+            double rgb[3];
+            lgr_gear_colour(s->gears[i].name, i, rgb);
+            double y = y0 + (i + 2) * lh;
+            cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+            cairo_rectangle(cr, x0 + 0.4 * pad, y - 0.75 * fs, 0.35 * pad, 0.8 * fs);
+            cairo_fill(cr);
+            char st[16] = "     -", an[16] = "     -", br[16] = "      -";
+            if (isfinite(g->stroke_m)) snprintf(st, sizeof st, "%5.0fmm", 1000 * g->stroke_m);
+            if (isfinite(g->angle_deg)) snprintf(an, sizeof an, "%6.2f°", g->angle_deg);
+            if (isfinite(g->bearing_n)) snprintf(br, sizeof br, "%6.1fkN", g->bearing_n / 1000);
+            snprintf(line, sizeof line, "%-11.11s %8s %9s %9s", s->gears[i].name, st, an, br);   /* ° is 2 bytes */
+            cairo_set_source_rgb(cr, 1, 1, 1);
+            text(cr, x0 + pad, y, line);
+        }
+    }
+    cairo_destroy(cr);
+    cairo_surface_flush(surf);
+    cairo_surface_destroy(surf);
+}

@@ -1,0 +1,366 @@
+/* lg_output.c - the run's files: timeseries.csv (channels with units in the
+ * names), states.csv + scene.json (what the renderer needs) and summary.json.
+ * Series are written to *.tmp while running and renamed at the end, so an
+ * interrupted or failed run never leaves files that look like results. */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "../sim/lg_sim_internal.h"
+
+#define RAD2DEG (180.0 / M_PI)
+
+static int mkdir_p(const char *path)
+{
+    char buf[LG_PATH_MAX];
+    snprintf(buf, sizeof buf, "%s", path);
+    for (char *p = buf + 1; *p; p++) {
+        if (*p != '/')
+            continue;
+        *p = 0;
+        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+            return -1;
+        *p = '/';
+    }
+    return (mkdir(buf, 0777) != 0 && errno != EEXIST) ? -1 : 0;
+}
+
+static void join(char *out, size_t n, const char *dir, const char *file) { snprintf(out, n, "%s/%s", dir, file); }
+
+void lg_airframe_euler(dBodyID body, double *roll, double *pitch, double *yaw)
+{
+    const dReal *r = dBodyGetRotation(body); /* body -> world, rows of 4 */
+    *roll = atan2(r[9], r[10]);
+    double s = -r[8];
+    *pitch = asin(s > 1.0 ? 1.0 : (s < -1.0 ? -1.0 : s));
+    *yaw = atan2(r[4], r[0]);
+}
+
+/* ---- timeseries.csv: one table of channels, written by name and value ---- */
+
+typedef enum { pass_header, pass_values } lgPass;
+
+static void put(FILE *f, lgPass pass, const char *prefix, const char *name, double value)
+{
+    if (pass == pass_header)
+        fprintf(f, ",%s.%s", prefix, name);
+    else
+        fprintf(f, ",%.9g", value);
+}
+
+static void put_vec(FILE *f, lgPass pass, const char *prefix, const char *const names[3], lgVec3 v)
+{
+    put(f, pass, prefix, names[0], v.x);
+    put(f, pass, prefix, names[1], v.y);
+    put(f, pass, prefix, names[2], v.z);
+}
+
+static void timeseries_row(lgSim *sim, FILE *f, lgPass pass)
+{
+    dBodyID af = sim->airframe;
+    if (pass == pass_header)
+        fprintf(f, "t_s");
+    else
+        fprintf(f, "%.9g", sim->t_s);
+    lgVec3 x = lg_v3_ode(dBodyGetPosition(af));
+    lgVec3 v = lg_v3_ode(dBodyGetLinearVel(af));
+    lgVec3 w_b = lg_world_to_body_dir(af, lg_v3_ode(dBodyGetAngularVel(af)));
+    double roll, pitch, yaw;
+    lg_airframe_euler(af, &roll, &pitch, &yaw);
+    static const char *const xe[3] = {"xe_m", "ye_m", "ze_m"};
+    static const char *const ve[3] = {"vxe_mps", "vye_mps", "vze_mps"};
+    static const char *const vb[3] = {"u_mps", "v_mps", "w_mps"};
+    static const char *const ab[3] = {"ax_mps2", "ay_mps2", "az_mps2"};
+    static const char *const wb[3] = {"p_dps", "q_dps", "r_dps"};
+    static const char *const wd[3] = {"pdot_dps2", "qdot_dps2", "rdot_dps2"};
+    static const char *const eu[3] = {"roll_deg", "pitch_deg", "yaw_deg"};
+    put_vec(f, pass, "airframe", xe, x);
+    put(f, pass, "airframe", "height_m", -lg_v3_dot(x, lg_v3(0, 0, 1)));
+    put_vec(f, pass, "airframe", ve, v);
+    put_vec(f, pass, "airframe", vb, lg_world_to_body_dir(af, v));
+    put_vec(f, pass, "airframe", ab, sim->accel_b);
+    put_vec(f, pass, "airframe", eu, lg_v3_scale(lg_v3(roll, pitch, yaw), RAD2DEG));
+    put_vec(f, pass, "airframe", wb, lg_v3_scale(w_b, RAD2DEG));
+    put_vec(f, pass, "airframe", wd, lg_v3_scale(sim->omega_dot_b, RAD2DEG));
+    put(f, pass, "airframe", "lift_n", sim->lift_n);
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const lgGearSensors *s = &g->now;
+        const char *n = g->def->name;
+        put(f, pass, n, "wheel_height_m", s->wheel_height_m);
+        put(f, pass, n, "strut_angle_deg", s->strut_angle_deg);
+        put(f, pass, n, "stroke_m", s->stroke_m);
+        put(f, pass, n, "stroke_rate_mps", s->stroke_rate_mps);
+        put(f, pass, n, "oleo_force_n", s->oleo_force_n);
+        put(f, pass, n, "bearing_force_n", s->bearing_force_n);
+        static const char *const bb[3] = {"bearing_x_n", "bearing_y_n", "bearing_z_n"};
+        put_vec(f, pass, n, bb, lg_v3_from(s->bearing_body_n));
+        put(f, pass, n, "tyre_normal_n", s->tyre_normal_n);
+        put(f, pass, n, "tyre_longitudinal_n", s->tyre_longitudinal_n);
+        put(f, pass, n, "tyre_lateral_n", s->tyre_lateral_n);
+        put(f, pass, n, "tyre_deflection_m", fmax(s->tyre_deflection_m, 0.0));
+        put(f, pass, n, "slip_ratio", s->slip_ratio);
+        put(f, pass, n, "slip_angle_deg", s->slip_angle_deg);
+        put(f, pass, n, "wheel_speed_radps", s->wheel_speed_radps);
+        put(f, pass, n, "actuator_force_n", s->actuator_force_n);
+        put(f, pass, n, "actuator_length_m", s->actuator_length_m);
+    }
+    fputc('\n', f);
+}
+
+/* ---- states.csv + scene.json: poses for the renderer ---- */
+
+typedef struct lgBodyRef {
+    char name[LG_NAME_MAX + 16];
+    dBodyID body;
+} lgBodyRef;
+
+static int list_bodies(const lgSim *sim, lgBodyRef *out)
+{
+    int n = 0;
+    out[n].body = sim->airframe;
+    snprintf(out[n++].name, sizeof out[0].name, "airframe");
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const char *parts[5] = {"strut", "extension", "wheel", "stay_lower", "stay_upper"};
+        dBodyID bodies[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
+        for (int k = 0; k < 5; k++) {
+            if (!bodies[k])
+                continue;
+            out[n].body = bodies[k];
+            snprintf(out[n++].name, sizeof out[0].name, "%s.%s", g->def->name, parts[k]);
+        }
+    }
+    return n;
+}
+
+static void states_row(lgSim *sim, FILE *f, lgPass pass)
+{
+    lgBodyRef bodies[6 * LG_MAX_GEARS + 1];
+    int n = list_bodies(sim, bodies);
+    if (pass == pass_header)
+        fprintf(f, "t_s");
+    else
+        fprintf(f, "%.9g", sim->t_s);
+    static const char *const pos[3] = {"x_m", "y_m", "z_m"};
+    for (int i = 0; i < n; i++) {
+        put_vec(f, pass, bodies[i].name, pos, lg_v3_ode(dBodyGetPosition(bodies[i].body)));
+        const dReal *q = dBodyGetQuaternion(bodies[i].body);
+        put(f, pass, bodies[i].name, "qw", q[0]);
+        put(f, pass, bodies[i].name, "qx", q[1]);
+        put(f, pass, bodies[i].name, "qy", q[2]);
+        put(f, pass, bodies[i].name, "qz", q[3]);
+    }
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const lgGearSensors *s = &g->now;
+        const char *nm = g->def->name;
+        static const char *const aa[3] = {"actuator_a_x_m", "actuator_a_y_m", "actuator_a_z_m"};
+        static const char *const bb[3] = {"actuator_b_x_m", "actuator_b_y_m", "actuator_b_z_m"};
+        static const char *const cc[3] = {"contact_x_m", "contact_y_m", "contact_z_m"};
+        static const char *const ff[3] = {"tyre_fx_n", "tyre_fy_n", "tyre_fz_n"};
+        put_vec(f, pass, nm, aa, lg_v3_from(s->actuator_a_world_m));
+        put_vec(f, pass, nm, bb, lg_v3_from(s->actuator_b_world_m));
+        put_vec(f, pass, nm, cc, lg_v3_from(s->contact_world_m));
+        put_vec(f, pass, nm, ff, lg_v3_from(s->tyre_force_world_n));
+        put(f, pass, nm, "stroke_m", s->stroke_m);
+        put(f, pass, nm, "strut_angle_deg", s->strut_angle_deg);
+        put(f, pass, nm, "bearing_force_n", s->bearing_force_n);
+    }
+    fputc('\n', f);
+}
+
+static void json_vec(FILE *f, lgVec3 v) { fprintf(f, "[%.6g, %.6g, %.6g]", v.x, v.y, v.z); }
+
+static int write_scene(const lgSim *sim, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    const lgModelDef *m = &sim->def.model;
+    /* airframe size from its contact points (the model's outline) */
+    double xmin = 0, xmax = 0, ymax = 0, zmin = 0, zmax = 0;
+    for (int i = 0; i < m->airframe.contact_point_count; i++) {
+        const double *p = m->airframe.contact_points[i].position_m;
+        xmin = fmin(xmin, p[0]), xmax = fmax(xmax, p[0]), ymax = fmax(ymax, fabs(p[1]));
+        zmin = fmin(zmin, p[2]), zmax = fmax(zmax, p[2]);
+    }
+    fprintf(f, "{\"scenario\": \"%s\", \"model\": \"%s\",\n", sim->def.name, m->name);
+    fprintf(f, " \"surface\": {\"kind\": \"%s\", \"friction\": %.6g, \"height_m\": 0.0},\n",
+            sim->def.drop_test.enabled ? "platform" : "runway", sim->def.environment.surface_friction);
+    fprintf(f, " \"airframe\": {\"body\": \"airframe\", \"length_m\": %.6g, \"span_m\": %.6g, \"height_m\": %.6g, "
+               "\"nose_x_m\": %.6g, \"carriage\": %s},\n",
+            xmax - xmin, 2.0 * ymax, fmax(zmax - zmin, 0.5) * 1.6, xmax, sim->def.drop_test.enabled ? "true" : "false");
+    fprintf(f, " \"bodies\": [\n  {\"name\": \"airframe\", \"shape\": \"airframe\"}");
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const lgGearDef *d = g->def;
+        double r_strut = 0.5 * sqrt(d->strut.section_m2);
+        fprintf(f, ",\n  {\"name\": \"%s.strut\", \"shape\": \"cylinder\", \"radius_m\": %.6g, \"length_m\": %.6g, "
+                   "\"axis\": ", d->name, r_strut, d->strut.length_m);
+        json_vec(f, g->strut_dir_b);
+        fprintf(f, ", \"role\": \"strut\", \"gear\": \"%s\"}", d->name);
+        fprintf(f, ",\n  {\"name\": \"%s.extension\", \"shape\": \"cylinder\", \"radius_m\": %.6g, \"length_m\": %.6g, "
+                   "\"axis\": ", d->name, 0.7 * r_strut, d->extension_length_m);
+        json_vec(f, g->strut_dir_b);
+        fprintf(f, ", \"role\": \"piston\", \"gear\": \"%s\"}", d->name);
+        dVector3 axis;
+        dJointGetHingeAxis(g->axle, axis);
+        fprintf(f, ",\n  {\"name\": \"%s.wheel\", \"shape\": \"wheel\", \"radius_m\": %.6g, \"width_m\": %.6g, "
+                   "\"axis\": ", d->name, d->tyre.radius_m, d->tyre.width_m);
+        json_vec(f, lg_world_to_body_dir(g->wheel, lg_v3_ode(axis)));
+        fprintf(f, ", \"role\": \"wheel\", \"gear\": \"%s\"}", d->name);
+        if (d->type == lg_gear_four_bar) {
+            const char *names[2] = {"stay_lower", "stay_upper"};
+            const lgLinkDef *links[2] = {&d->stay_lower, &d->stay_upper};
+            dBodyID bodies[2] = {g->stay_lower, g->stay_upper};
+            for (int k = 0; k < 2; k++) {
+                /* link direction: from its hinge at one end to the other */
+                lgVec3 c = lg_v3_ode(dBodyGetPosition(bodies[k]));
+                dVector3 anchor;
+                dJointGetHingeAnchor(k == 0 ? g->stay_strut_hinge : g->stay_airframe_hinge, anchor);
+                lgVec3 dir = lg_world_to_body_dir(bodies[k], lg_v3_unit(lg_v3_sub(c, lg_v3_ode(anchor))));
+                double a = sqrt(links[k]->section_m2);
+                fprintf(f, ",\n  {\"name\": \"%s.%s\", \"shape\": \"box\", \"size_m\": [%.6g, %.6g, %.6g], \"axis\": ",
+                        d->name, names[k], a, a, links[k]->length_m);
+                json_vec(f, dir);
+                fprintf(f, ", \"role\": \"link\", \"gear\": \"%s\"}", d->name);
+            }
+        }
+    }
+    fprintf(f, "\n ],\n \"gears\": [");
+    for (int i = 0; i < sim->gear_count; i++)
+        fprintf(f, "%s\"%s\"", i ? ", " : "", sim->gears[i].def->name);
+    fprintf(f, "]}\n");
+    return fclose(f);
+}
+
+int lg_output_open(lgSim *sim, const char *dir, lgError *err)
+{
+    char path[LG_PATH_MAX + 32];
+    snprintf(sim->out_dir, sizeof sim->out_dir, "%s", dir);
+    if (mkdir_p(dir) != 0) {
+        snprintf(err->message, sizeof err->message, "%s: cannot create the output directory: %s", dir, strerror(errno));
+        return LG_BAD_INPUT;
+    }
+    /* stale results of an earlier run must not survive this one */
+    const char *stale[] = {"summary.json", "timeseries.csv", "timeseries.partial.csv", "states.csv", "error.txt"};
+    for (size_t i = 0; i < sizeof stale / sizeof stale[0]; i++) {
+        join(path, sizeof path, dir, stale[i]);
+        remove(path);
+    }
+    join(path, sizeof path, dir, "scene.json");
+    if (write_scene(sim, path) != 0) {
+        snprintf(err->message, sizeof err->message, "%s: cannot write: %s", path, strerror(errno));
+        return LG_BAD_INPUT;
+    }
+    join(path, sizeof path, dir, "timeseries.csv.tmp");
+    sim->timeseries_file = fopen(path, "w");
+    join(path, sizeof path, dir, "states.csv.tmp");
+    sim->states_file = fopen(path, "w");
+    if (!sim->timeseries_file || !sim->states_file) {
+        snprintf(err->message, sizeof err->message, "%s: cannot write: %s", path, strerror(errno));
+        return LG_BAD_INPUT;
+    }
+    timeseries_row(sim, sim->timeseries_file, pass_header);
+    states_row(sim, sim->states_file, pass_header);
+    return LG_OK;
+}
+
+void lg_output_sample(lgSim *sim)
+{
+    timeseries_row(sim, sim->timeseries_file, pass_values);
+    states_row(sim, sim->states_file, pass_values);
+}
+
+static void json_number_or_null(FILE *f, bool present, double v)
+{
+    if (present)
+        fprintf(f, "%.9g", v);
+    else
+        fprintf(f, "null");
+}
+
+static int write_summary(const lgSim *sim, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    fprintf(f, "{\n  \"scenario\": \"%s\",\n  \"model\": \"%s\",\n", sim->def.name, sim->def.model.name);
+    fprintf(f, "  \"duration_s\": %.9g,\n  \"dt_s\": %.9g,\n  \"steps\": %ld,\n", sim->t_s, sim->def.dt_s, sim->steps);
+    fprintf(f, "  \"wall_s\": %.3f,\n", sim->wall_s); /* the one line that differs between identical runs */
+    fprintf(f, "  \"end_reason\": \"%s\",\n", sim->end_reason);
+    fprintf(f, "  \"collapsed\": %s,\n", lg_sim_collapsed(sim) ? "true" : "false");
+    fprintf(f, "  \"belly_strike\": ");
+    if (strcmp(sim->end_reason, "belly_strike") == 0)
+        fprintf(f, "{\"point\": \"%s\", \"t_s\": %.9g},\n", sim->belly_point, sim->belly_strike_s);
+    else
+        fprintf(f, "null,\n");
+    if (sim->def.drop_test.enabled && sim->gear_count == 1) {
+        const lgGearResults *r = &sim->gears[0].results;
+        double eff = r->peak_oleo_force_n > 0.0 && r->max_stroke_m > 0.0
+                         ? r->oleo_energy_j / (r->peak_oleo_force_n * r->max_stroke_m)
+                         : 0.0;
+        fprintf(f, "  \"drop_test\": {\"gear\": \"%s\", \"carriage_mass_kg\": %.9g, \"sink_speed_mps\": %.9g, "
+                   "\"peak_vertical_force_n\": %.9g, \"max_stroke_m\": %.9g, \"energy_absorbed_j\": %.9g, "
+                   "\"tyre_energy_j\": %.9g, \"shock_absorber_efficiency\": %.6g},\n",
+                sim->gears[0].def->name, sim->def.drop_test.carriage_mass_kg, sim->def.initial.sink_rate_mps,
+                r->peak_tyre_normal_n, r->max_stroke_m, r->oleo_energy_j, r->tyre_energy_j, eff);
+    }
+    fprintf(f, "  \"gears\": {");
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const lgGearResults *r = &g->results;
+        fprintf(f, "%s\n    \"%s\": {\"touchdown_s\": ", i ? "," : "", g->def->name);
+        json_number_or_null(f, r->touched, r->touchdown_s);
+        fprintf(f, ", \"touchdown_sink_mps\": ");
+        json_number_or_null(f, r->touched, r->touchdown_sink_mps);
+        fprintf(f, ", \"max_stroke_m\": %.9g, \"max_strut_angle_deg\": %.9g, \"peak_bearing_force_n\": %.9g, "
+                   "\"peak_tyre_normal_n\": %.9g, \"peak_tyre_longitudinal_n\": %.9g, \"peak_tyre_lateral_n\": %.9g, "
+                   "\"peak_actuator_force_n\": %.9g, \"peak_oleo_force_n\": %.9g, \"oleo_energy_j\": %.9g, "
+                   "\"knee_offset_deg\": %.6g, \"collapsed\": %s, \"collapse_s\": ",
+                r->max_stroke_m, r->max_strut_angle_deg, r->peak_bearing_force_n, r->peak_tyre_normal_n,
+                r->peak_tyre_longitudinal_n, r->peak_tyre_lateral_n, r->peak_actuator_force_n, r->peak_oleo_force_n,
+                r->oleo_energy_j, g->knee_offset_deg, r->collapsed ? "true" : "false");
+        json_number_or_null(f, r->collapsed, r->collapse_s);
+        fprintf(f, "}");
+    }
+    fprintf(f, "\n  }\n}\n");
+    return fclose(f);
+}
+
+int lg_output_close(lgSim *sim, bool ok, const char *reason, lgError *err)
+{
+    char tmp[LG_PATH_MAX + 32], final[LG_PATH_MAX + 32];
+    if (sim->timeseries_file)
+        fclose(sim->timeseries_file);
+    if (sim->states_file)
+        fclose(sim->states_file);
+    sim->timeseries_file = sim->states_file = NULL;
+    join(tmp, sizeof tmp, sim->out_dir, "timeseries.csv.tmp");
+    join(final, sizeof final, sim->out_dir, ok ? "timeseries.csv" : "timeseries.partial.csv");
+    rename(tmp, final);
+    join(tmp, sizeof tmp, sim->out_dir, "states.csv.tmp");
+    join(final, sizeof final, sim->out_dir, "states.csv");
+    if (ok)
+        rename(tmp, final);
+    else
+        remove(tmp);
+    if (!ok) {
+        join(final, sizeof final, sim->out_dir, "error.txt");
+        FILE *f = fopen(final, "w");
+        if (f) {
+            fprintf(f, "%s\n", reason);
+            fclose(f);
+        }
+        return LG_OUT_OF_RANGE;
+    }
+    join(final, sizeof final, sim->out_dir, "summary.json");
+    if (write_summary(sim, final) != 0) {
+        snprintf(err->message, sizeof err->message, "%s: cannot write: %s", final, strerror(errno));
+        return LG_BAD_INPUT;
+    }
+    return LG_OK;
+}

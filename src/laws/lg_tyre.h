@@ -1,0 +1,42 @@
+/* lg_tyre.h - aircraft tyre force laws (pure functions, no ODE).
+ *
+ * Inputs are the contact-point kinematics in wheel axes relative to the
+ * surface: forward speed along the wheel heading, lateral speed, the wheel's
+ * spin and the radial deflection. Outputs are forces on the tyre in the same
+ * axes: normal (along the surface normal, pushing the wheel away from the
+ * surface), longitudinal (+ along the heading) and lateral (+ to the wheel's
+ * right), plus the rolling-resistance moment on the wheel about its axle. */
+#ifndef LG_TYRE_H
+#define LG_TYRE_H
+
+#include "../model/lg_model.h"
+
+typedef struct lgTyreInput {
+    double deflection_m;       /* radial deflection, > 0 in contact */
+    double deflection_rate_mps;/* > 0 compressing */
+    double forward_speed_mps;  /* contact-point speed along the heading (of the wheel centre) */
+    double lateral_speed_mps;  /* contact-point speed to the wheel's right */
+    double spin_radps;         /* wheel spin, > 0 rolling forward */
+    double friction;           /* surface friction coefficient (peak) */
+} lgTyreInput;
+
+typedef struct lgTyreOutput {
+    double normal_n;
+    double longitudinal_n;
+    double lateral_n;
+    double rolling_moment_nm;  /* on the wheel about its axle, opposing spin */
+    double slip_ratio;         /* (w0 - w)/w0, 1 = locked, 0 = free rolling */
+    double slip_angle_rad;
+    double dlong_dspin_nspr;   /* d(longitudinal)/d(spin), N s/rad, for the implicit spin update */
+} lgTyreOutput;
+
+/* Vertical stiffness of the tyre (N/m): the linear value, or for the pressure
+ * law the footprint relation of NASA TR R-64 (see lg_tyre.c). */
+double lg_tyre_vertical_stiffness_npm(const lgTyreDef *tyre);
+/* Normalised longitudinal friction curve mu(sigma)/mu_peak, odd in sigma. */
+double lg_tyre_friction_curve(const lgTyreDef *tyre, double slip_ratio);
+double lg_tyre_friction_curve_slope(const lgTyreDef *tyre, double slip_ratio);
+
+lgTyreOutput lg_tyre_forces(const lgTyreDef *tyre, const lgTyreInput *in);
+
+#endif

@@ -1,0 +1,76 @@
+/* lgsim.h - public API of the lgsim landing-gear simulation library.
+ *
+ * A simulation is made from a scenario file (which names its model file).
+ * The library owns everything it creates; lg_sim_destroy frees it all.
+ * A host flight simulator calls lg_sim_step once per host frame (e.g. 1/60 s)
+ * and the library sub-steps the gear at the scenario's dt_s. The lgsim CLI is
+ * one client of this header. Units: SI, angles in degrees where named _deg. */
+#ifndef LGSIM_H
+#define LGSIM_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+/* Exit statuses shared by the library and the CLI. */
+enum {
+    LG_OK = 0,
+    LG_BAD_INPUT = 2,    /* a file or option is wrong: nothing was run */
+    LG_OUT_OF_RANGE = 3  /* the simulation left its valid range */
+};
+
+/* A message ready for stderr, "FILE:LINE: what is wrong" or "t=... s: element: what". */
+typedef struct lgError {
+    char message[1024];
+} lgError;
+
+typedef struct lgSim lgSim;
+
+/* Load SCENARIO (and its model), apply "PATH=VALUE" overrides, build the ODE
+ * world. Returns NULL and fills err (status LG_BAD_INPUT) on bad input. */
+lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set_count, lgError *err);
+void lg_sim_destroy(lgSim *sim);
+
+/* Advance by host_dt_s in sub-steps of the scenario's dt_s. Returns LG_OK,
+ * or LG_OUT_OF_RANGE with err naming the time and the element. */
+int lg_sim_step(lgSim *sim, double host_dt_s, lgError *err);
+/* True once the run has ended (duration reached, belly strike, stopped). */
+bool lg_sim_finished(const lgSim *sim);
+double lg_sim_time_s(const lgSim *sim);
+
+/* An external wrench from an embedding host, in body axes at the CG, held
+ * until changed (e.g. the host's aerodynamic forces). */
+void lg_sim_set_external_wrench(lgSim *sim, const double force_n[3], const double moment_nm[3]);
+
+/* Ground reactions and sensors a host reads after each step. */
+typedef struct lgGearState {
+    const char *name;
+    double wheel_height_m;
+    double strut_angle_deg;
+    double stroke_m;
+    double bearing_force_n;
+    double tyre_normal_n, tyre_longitudinal_n, tyre_lateral_n;
+    double slip_ratio;
+    double wheel_speed_radps;
+    bool in_contact;
+    bool collapsed;
+} lgGearState;
+
+int lg_sim_gear_count(const lgSim *sim);
+void lg_sim_gear_state(const lgSim *sim, int gear_index, lgGearState *out);
+
+/* Run the whole scenario, writing DIR/timeseries.csv, DIR/summary.json,
+ * DIR/states.csv and DIR/scene.json. A NULL out_dir means out/<scenario>/.
+ * Returns LG_OK, LG_BAD_INPUT (cannot write) or LG_OUT_OF_RANGE; on
+ * LG_OUT_OF_RANGE the samples so far go to DIR/timeseries.partial.csv and
+ * the reason to DIR/error.txt; no summary.json is written. */
+int lg_sim_run(lgSim *sim, const char *out_dir, lgError *err);
+/* The output directory of the last lg_sim_run. */
+const char *lg_sim_output_dir(const lgSim *sim);
+/* A short human summary of a finished run. */
+void lg_sim_print_summary(const lgSim *sim, FILE *to);
+
+/* Collapse verdict of the run so far, and the name the scenario gives itself. */
+bool lg_sim_collapsed(const lgSim *sim);
+const char *lg_sim_scenario_name(const lgSim *sim);
+
+#endif

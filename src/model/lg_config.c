@@ -1,0 +1,1283 @@
+/* lg_config.c - scenario and model files (libconfig) -> definition structs.
+ *
+ * How it works:
+ *  1. the scenario file is read; scenario-tree --set overrides are written into
+ *     its libconfig tree; the tree is validated against the scenario schema;
+ *  2. the model file is read; the scenario's `model_override` group is merged
+ *     into the model tree (groups merge, everything else replaces); model
+ *     --set overrides are written into it; the tree is validated.
+ * Settings created by a merge or a --set carry an lgOrigin in their libconfig
+ * hook, so every message names where the offending value really came from.
+ *
+ * Each group has a schema table (lgKey rows): name, kind, required or not,
+ * unit, default, range, offset into the struct and, for law-specific keys,
+ * the enum key and value under which the key is used. One generic walker
+ * reads any group with its table; a few small check functions hold the
+ * rules that relate two keys. */
+#include "lg_config.h"
+
+#include <errno.h>
+#include <libconfig.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Enum fields are read and written through int pointers. */
+_Static_assert(sizeof(lgOleoLaw) == sizeof(int), "enum size");
+_Static_assert(sizeof(lgTyreVertical) == sizeof(int), "enum size");
+_Static_assert(sizeof(lgGearType) == sizeof(int), "enum size");
+_Static_assert(sizeof(lgActuatorAttach) == sizeof(int), "enum size");
+
+#define LG_MSG_MAX 768
+
+/* ------------------------------------------------------------------ */
+/* Loader context and origins                                          */
+
+/* Where a value came from when libconfig's own file/line do not say it:
+ * a copy from model_override (file/line of the copied setting) or a --set. */
+typedef struct lgOrigin {
+    struct lgOrigin *next;
+    const char *file; /* owned by the scenario config_t, alive while loading */
+    int line;
+    const char *set;  /* the caller's "PATH=VALUE" string, or NULL */
+} lgOrigin;
+
+typedef struct lgCtx {
+    lgError *err;
+    const char *file; /* file of the tree being handled, for settings without one (the root) */
+    lgOrigin *origins;
+    int oom;
+} lgCtx;
+
+static lgOrigin *lg_new_origin(lgCtx *c, const char *file, int line, const char *set)
+{
+    lgOrigin *o = malloc(sizeof *o);
+    if (!o) {
+        c->oom = 1;
+        return NULL;
+    }
+    o->file = file;
+    o->line = line;
+    o->set = set;
+    o->next = c->origins;
+    c->origins = o;
+    return o;
+}
+
+static void lg_free_origins(lgCtx *c)
+{
+    while (c->origins) {
+        lgOrigin *next = c->origins->next;
+        free(c->origins);
+        c->origins = next;
+    }
+}
+
+/* "FILE:LINE" or "--set PATH=VALUE" for a setting. */
+static void lg_origin_text(const lgCtx *c, const config_setting_t *s, char *buf, size_t n)
+{
+    const lgOrigin *o = s ? s->hook : NULL;
+    if (o && o->set) {
+        snprintf(buf, n, "--set %s", o->set);
+    } else if (o) {
+        snprintf(buf, n, "%s:%d", o->file, o->line > 0 ? o->line : 1);
+    } else {
+        const char *file = s && config_setting_source_file(s) ? config_setting_source_file(s) : c->file;
+        int line = s ? (int)config_setting_source_line(s) : 0;
+        snprintf(buf, n, "%s:%d", file, line > 0 ? line : 1);
+    }
+}
+
+static void lg_origin_of(const lgCtx *c, const config_setting_t *s, const char **file, int *line)
+{
+    const lgOrigin *o = s->hook;
+    if (o && !o->set) {
+        *file = o->file;
+        *line = o->line;
+    } else {
+        *file = config_setting_source_file(s) ? config_setting_source_file(s) : c->file;
+        *line = (int)config_setting_source_line(s);
+    }
+}
+
+/* Writes "PREFIX: message" and returns 2 (the loader's exit code). */
+static int lg_fail_prefix(lgCtx *c, const char *prefix, const char *fmt, va_list ap)
+{
+    char msg[LG_MSG_MAX];
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    size_t n = sizeof c->err->message;
+    int len = prefix ? snprintf(c->err->message, n, "%s: %s", prefix, msg) : snprintf(c->err->message, n, "%s", msg);
+    if (len >= (int)n) /* mark a cut message rather than end it mid-word silently */
+        memcpy(c->err->message + n - 4, "...", 4);
+    return 2;
+}
+
+static int lg_fail(lgCtx *c, const config_setting_t *at, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int lg_fail(lgCtx *c, const config_setting_t *at, const char *fmt, ...)
+{
+    char where[LG_PATH_MAX + 64];
+    lg_origin_text(c, at, where, sizeof where);
+    va_list ap;
+    va_start(ap, fmt);
+    int rc = lg_fail_prefix(c, where, fmt, ap);
+    va_end(ap);
+    return rc;
+}
+
+/* For errors that have no setting: a file that cannot be read, a bad --set. */
+static int lg_fail_text(lgCtx *c, const char *prefix, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static int lg_fail_text(lgCtx *c, const char *prefix, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int rc = lg_fail_prefix(c, prefix, fmt, ap);
+    va_end(ap);
+    return rc;
+}
+
+/* ------------------------------------------------------------------ */
+/* Small helpers                                                       */
+
+/* Shortest "%g" that reads back to the same double. */
+static const char *lg_fmt_num(double v, char *buf, size_t n)
+{
+    snprintf(buf, n, "%.15g", v);
+    if (strtod(buf, NULL) != v)
+        snprintf(buf, n, "%.17g", v);
+    return buf;
+}
+
+static void lg_join(char *dst, size_t n, const char *base, const char *name)
+{
+    /* "base.name", cut to fit (paths are far shorter than LG_PATH_MAX in practice) */
+    size_t at = strlen(base), len = strlen(name);
+    if (at > n - 1)
+        at = n - 1;
+    memcpy(dst, base, at);
+    if (at && at < n - 1)
+        dst[at++] = '.';
+    if (len > n - 1 - at)
+        len = n - 1 - at;
+    memcpy(dst + at, name, len);
+    dst[at + len] = '\0';
+}
+
+/* What a setting is, for "must be a number (got ...)". */
+static const char *lg_describe(const config_setting_t *s, char *buf, size_t n)
+{
+    char num[32];
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT: snprintf(buf, n, "number %d", config_setting_get_int(s)); break;
+    case CONFIG_TYPE_INT64: snprintf(buf, n, "number %lld", config_setting_get_int64(s)); break;
+    case CONFIG_TYPE_FLOAT:
+        snprintf(buf, n, "number %s", lg_fmt_num(config_setting_get_float(s), num, sizeof num));
+        break;
+    case CONFIG_TYPE_STRING: snprintf(buf, n, "string \"%.60s\"", config_setting_get_string(s)); break;
+    case CONFIG_TYPE_BOOL: snprintf(buf, n, "%s", config_setting_get_bool(s) ? "true" : "false"); break;
+    case CONFIG_TYPE_GROUP: snprintf(buf, n, "a group"); break;
+    case CONFIG_TYPE_ARRAY: snprintf(buf, n, "an array of %d", config_setting_length(s)); break;
+    case CONFIG_TYPE_LIST: snprintf(buf, n, "a list of %d", config_setting_length(s)); break;
+    default: snprintf(buf, n, "nothing"); break;
+    }
+    return buf;
+}
+
+static int lg_levenshtein(const char *a, const char *b)
+{
+    enum { N = 64 };
+    size_t la = strlen(a), lb = strlen(b);
+    if (la >= N || lb >= N)
+        return N;
+    int row[N + 1];
+    for (size_t j = 0; j <= lb; j++)
+        row[j] = (int)j;
+    for (size_t i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = (int)i;
+        for (size_t j = 1; j <= lb; j++) {
+            int up = row[j];
+            int best = diag + (a[i - 1] != b[j - 1]);
+            if (up + 1 < best)
+                best = up + 1;
+            if (row[j - 1] + 1 < best)
+                best = row[j - 1] + 1;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[lb];
+}
+
+/* " (did you mean 'x'?)" for the nearest candidate, or "" when none is close:
+ * at most 3 edits, and at most half the word, so short words do not match everything. */
+static const char *lg_suggest(const char *word, const char *const *cands, size_t n, char *buf, size_t bn)
+{
+    int limit = (int)(strlen(word) + 1) / 2;
+    if (limit > 3)
+        limit = 3;
+    const char *best = NULL;
+    int best_d = limit + 1;
+    for (size_t i = 0; i < n; i++) {
+        int d = lg_levenshtein(word, cands[i]);
+        if (d < best_d) {
+            best_d = d;
+            best = cands[i];
+        }
+    }
+    if (best)
+        snprintf(buf, bn, " (did you mean '%s'?)", best);
+    else
+        buf[0] = '\0';
+    return buf;
+}
+
+/* Names of a group's children (gear names), for suggestions. */
+static size_t lg_child_names(const config_setting_t *grp, const char **names, size_t max)
+{
+    size_t n = 0;
+    int len = grp ? config_setting_length(grp) : 0;
+    for (int i = 0; i < len && n < max; i++) {
+        const char *name = config_setting_name(config_setting_get_elem(grp, (unsigned)i));
+        if (name)
+            names[n++] = name;
+    }
+    return n;
+}
+
+/* ------------------------------------------------------------------ */
+/* Schema                                                              */
+
+typedef enum lgKind {
+    K_NUM,      /* double; int, int64 or float in the file */
+    K_BOOL,     /* bool */
+    K_STR,      /* char[size] */
+    K_ENUM,     /* int, value = index into names */
+    K_VEC3,     /* double[3]; array or list of 3 numbers */
+    K_GROUP,    /* fixed sub-schema; offset = sub-object (0: the same object) */
+    K_LIST,     /* list of groups with the sub-schema (contact points) */
+    K_GEARS,    /* group of gear groups named by the user; the object is the lgModelDef */
+    K_OVERRIDE, /* scenario model_override: must be a group, merged into the model tree */
+} lgKind;
+
+enum { OPT = 0, REQ = 1, UNIT_VEC = 2, NOSTORE = 4 };
+
+typedef enum lgOp { R_NONE, R_GT, R_GE, R_LT, R_LE } lgOp;
+typedef struct lgRange {
+    lgOp lo_op;
+    double lo;
+    lgOp hi_op;
+    double hi;
+} lgRange;
+
+#define ANY {R_NONE, 0, R_NONE, 0}
+#define GT(x) {R_GT, (x), R_NONE, 0}
+#define GE(x) {R_GE, (x), R_NONE, 0}
+#define LE(x) {R_NONE, 0, R_LE, (x)}
+#define OPEN(a, b) {R_GT, (a), R_LT, (b)}
+#define CLOSED(a, b) {R_GE, (a), R_LE, (b)}
+
+struct lgSchema;
+typedef int (*lgCheckFn)(lgCtx *c, config_setting_t *grp, const char *path, void *obj);
+
+typedef struct lgKey {
+    const char *name;
+    lgKind kind;
+    unsigned flags;             /* REQ, UNIT_VEC, NOSTORE */
+    const char *unit;           /* shown in "missing required key" */
+    double def;                 /* default of an optional K_NUM / K_BOOL / K_ENUM */
+    lgRange range;              /* K_NUM */
+    size_t offset;              /* into the group's object */
+    size_t size;                /* K_STR buffer size */
+    const char *const *names;   /* K_ENUM, NULL-terminated */
+    const struct lgSchema *sub; /* K_GROUP, K_LIST */
+    const char *when;           /* set: key is used (and required) only when the K_ENUM key */
+    int when_value;             /* `when` of the same group has this value; an error otherwise */
+} lgKey;
+
+typedef struct lgSchema {
+    const lgKey *keys;
+    size_t count;
+    lgCheckFn check;     /* rules relating keys, run after the keys were read */
+    size_t elem_size;    /* K_LIST: element size, ... */
+    int max;             /* ... maximum count, ... */
+    size_t count_offset; /* ... and the int count field in the parent object */
+} lgSchema;
+
+#define SCHEMA(keys, check) {keys, sizeof keys / sizeof keys[0], check, 0, 0, 0}
+
+/* Row makers; T is #defined to the struct the table fills. */
+#define NUM(n, u, fl, d, r, f) {.name = n, .kind = K_NUM, .flags = fl, .unit = u, .def = d, .range = r, .offset = offsetof(T, f)}
+#define NUM_WHEN(n, u, r, f, w, wv) \
+    {.name = n, .kind = K_NUM, .flags = REQ, .unit = u, .range = r, .offset = offsetof(T, f), .when = w, .when_value = wv}
+#define BOOL(n, d, f) {.name = n, .kind = K_BOOL, .flags = OPT, .def = d, .offset = offsetof(T, f)}
+#define STR(n, f) {.name = n, .kind = K_STR, .flags = REQ, .offset = offsetof(T, f), .size = sizeof(((T *)0)->f)}
+#define ENUM(n, names_, f) {.name = n, .kind = K_ENUM, .flags = REQ, .names = names_, .offset = offsetof(T, f)}
+#define VEC(n, u, fl, f) {.name = n, .kind = K_VEC3, .flags = fl, .unit = u, .offset = offsetof(T, f)}
+#define GROUP(n, fl, s, f) {.name = n, .kind = K_GROUP, .flags = fl, .sub = &s, .offset = offsetof(T, f)}
+#define GROUP_SAME(n, fl, s) {.name = n, .kind = K_GROUP, .flags = fl, .sub = &s, .offset = 0}
+#define GROUP_SAME_WHEN(n, s, w, wv) \
+    {.name = n, .kind = K_GROUP, .flags = REQ, .sub = &s, .offset = 0, .when = w, .when_value = wv}
+
+static const char *const lg_gear_types[] = {"single_bar", "four_bar", NULL};
+static const char *const lg_attach_names[] = {"strut", "knee", NULL};
+static const char *const lg_oleo_laws[] = {"linear", "polytropic", NULL};
+static const char *const lg_tyre_laws[] = {"linear", "pressure", NULL};
+
+/* --- cross-key checks (the keys of the group were read already) --- */
+
+static config_setting_t *lg_member(config_setting_t *grp, const char *name)
+{
+    return grp ? config_setting_get_member(grp, name) : NULL;
+}
+
+static int lg_check_within_strut(lgCtx *c, config_setting_t *grp, const char *path, const char *key,
+                                 double value, const lgGearDef *g)
+{
+    char a[32], b[32];
+    if (value <= g->strut.length_m)
+        return 0;
+    return lg_fail(c, lg_member(grp, key), "%s.%s must be <= strut.length_m = %s (got %s)", path, key,
+                   lg_fmt_num(g->strut.length_m, a, sizeof a), lg_fmt_num(value, b, sizeof b));
+}
+
+static int lg_check_side_stay(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgGearDef *g = obj;
+    return lg_check_within_strut(c, grp, path, "strut_attach_m", g->stay_strut_attach_m, g);
+}
+
+static int lg_check_actuator(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgGearDef *g = obj;
+    if (g->actuator_attach == lg_attach_knee && g->type != lg_gear_four_bar)
+        return lg_fail(c, lg_member(grp, "attach"),
+                       "%s.attach = knee needs a side stay (type = four_bar); this gear is %s", path,
+                       lg_gear_types[g->type]);
+    if (g->actuator_attach == lg_attach_strut)
+        return lg_check_within_strut(c, grp, path, "strut_attach_m", g->actuator_strut_attach_m, g);
+    return 0;
+}
+
+static int lg_check_oleo(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgOleoDef *o = obj;
+    char a[32], b[32];
+    if (o->law == lg_oleo_polytropic && o->gas_length_m <= o->stroke_m)
+        return lg_fail(c, lg_member(grp, "gas_length_m"),
+                       "%s: bottom-out stop (stroke_m = %s) lies beyond the gas column gas_length_m = %s", path,
+                       lg_fmt_num(o->stroke_m, a, sizeof a), lg_fmt_num(o->gas_length_m, b, sizeof b));
+    return 0;
+}
+
+static int lg_check_scenario(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    lgScenarioDef *sd = obj;
+    char a[32], b[32];
+    (void)path;
+    if (sd->dt_s >= sd->duration_s)
+        return lg_fail(c, lg_member(grp, "dt_s"), "dt_s must be < duration_s = %s (got %s)",
+                       lg_fmt_num(sd->duration_s, a, sizeof a), lg_fmt_num(sd->dt_s, b, sizeof b));
+    if (!lg_member(grp, "output_interval_s"))
+        sd->output_interval_s = sd->dt_s; /* absent: one sample per step */
+    else if (sd->output_interval_s < sd->dt_s)
+        return lg_fail(c, lg_member(grp, "output_interval_s"), "output_interval_s must be >= dt_s = %s (got %s)",
+                       lg_fmt_num(sd->dt_s, a, sizeof a), lg_fmt_num(sd->output_interval_s, b, sizeof b));
+    return 0;
+}
+
+static int lg_check_drop_test(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    (void)c, (void)grp, (void)path;
+    ((lgDropTestDef *)obj)->enabled = true; /* the group's presence turns the rig on */
+    return 0;
+}
+
+/* --- tables, leaves first --- */
+
+#define T lgLinkDef
+static const lgKey lg_link_keys[] = {
+    NUM("length_m", "m", REQ, 0, GT(0), length_m),
+    NUM("section_m2", "m^2", REQ, 0, GT(0), section_m2),
+    NUM("density_kgpm3", "kg/m^3", REQ, 0, GT(0), density_kgpm3),
+};
+#undef T
+static const lgSchema lg_link_schema = SCHEMA(lg_link_keys, NULL);
+
+#define T lgOleoDef
+static const lgKey lg_oleo_keys[] = {
+    ENUM("law", lg_oleo_laws, law),
+    NUM("stroke_m", "m", REQ, 0, GT(0), stroke_m),
+    NUM_WHEN("stiffness_npm", "N/m", GT(0), stiffness_npm, "law", lg_oleo_linear),
+    NUM_WHEN("damping_nspm", "N s/m", GE(0), damping_nspm, "law", lg_oleo_linear),
+    NUM_WHEN("preload_n", "N", GT(0), preload_n, "law", lg_oleo_polytropic),
+    NUM_WHEN("gas_length_m", "m", GT(0), gas_length_m, "law", lg_oleo_polytropic),
+    NUM_WHEN("polytropic_index", NULL, CLOSED(1.0, 1.67), polytropic_index, "law", lg_oleo_polytropic),
+    NUM_WHEN("ck", NULL, CLOSED(0.5, 1.5), ck, "law", lg_oleo_polytropic),
+    NUM_WHEN("damping_compression_nspm2", "N s^2/m^2", GE(0), damping_compression_nspm2, "law", lg_oleo_polytropic),
+    NUM_WHEN("damping_rebound_nspm2", "N s^2/m^2", GE(0), damping_rebound_nspm2, "law", lg_oleo_polytropic),
+    NUM("seal_friction_n", "N", OPT, 0.0, GE(0), seal_friction_n),
+    NUM("friction_velocity_mps", "m/s", OPT, 0.01, GT(0), friction_velocity_mps),
+    NUM("stop_stiffness_npm", "N/m", OPT, 5e7, GE(0), stop_stiffness_npm),
+    NUM("stop_damping_nspm", "N s/m", OPT, 2e4, GE(0), stop_damping_nspm),
+};
+#undef T
+static const lgSchema lg_oleo_schema = SCHEMA(lg_oleo_keys, lg_check_oleo);
+
+#define T lgTyreDef
+static const lgKey lg_tyre_keys[] = {
+    ENUM("vertical", lg_tyre_laws, vertical),
+    NUM("radius_m", "m", REQ, 0, GT(0), radius_m),
+    NUM("width_m", "m", REQ, 0, GT(0), width_m),
+    NUM("damping_nspm", "N s/m", REQ, 0, GE(0), damping_nspm),
+    NUM_WHEN("stiffness_npm", "N/m", GT(0), stiffness_npm, "vertical", lg_tyre_linear),
+    NUM_WHEN("pressure_pa", "Pa", GT(0), pressure_pa, "vertical", lg_tyre_pressure),
+    NUM("curve_b", NULL, OPT, 10.0, GT(0), curve_b),
+    NUM("curve_c", NULL, OPT, 1.9, GT(0), curve_c),
+    NUM("curve_e", NULL, OPT, 0.97, LE(1), curve_e),
+    NUM("cornering_per_rad", "1/rad", OPT, 8.0, GT(0), cornering_per_rad),
+    NUM("rolling_resistance", NULL, OPT, 0.02, GE(0), rolling_resistance),
+    NUM("low_speed_mps", "m/s", OPT, 0.5, GT(0), low_speed_mps),
+};
+#undef T
+static const lgSchema lg_tyre_schema = SCHEMA(lg_tyre_keys, NULL);
+
+#define T lgWheelDef
+static const lgKey lg_wheel_keys[] = {
+    NUM("mass_kg", "kg", REQ, 0, GT(0), mass_kg),
+    NUM("spin_inertia_kgm2", "kg m^2", REQ, 0, GT(0), spin_inertia_kgm2),
+};
+#undef T
+static const lgSchema lg_wheel_schema = SCHEMA(lg_wheel_keys, NULL);
+
+#define T lgGearDef
+static const lgKey lg_extension_keys[] = {
+    NUM("length_m", "m", REQ, 0, GT(0), extension_length_m),
+    NUM("mass_kg", "kg", REQ, 0, GT(0), extension_mass_kg),
+};
+static const lgSchema lg_extension_schema = SCHEMA(lg_extension_keys, NULL);
+
+static const lgKey lg_side_stay_keys[] = {
+    NUM("strut_attach_m", "m", REQ, 0, GT(0), stay_strut_attach_m),
+    VEC("airframe_hinge_m", "m", REQ, stay_airframe_hinge_m),
+    GROUP("upper", REQ, lg_link_schema, stay_upper),
+    GROUP("lower", REQ, lg_link_schema, stay_lower),
+    BOOL("knee_toward_strut_hinge", 1, knee_toward_strut_hinge),
+};
+static const lgSchema lg_side_stay_schema = SCHEMA(lg_side_stay_keys, lg_check_side_stay);
+
+static const lgKey lg_actuator_keys[] = {
+    ENUM("attach", lg_attach_names, actuator_attach),
+    VEC("airframe_point_m", "m", REQ, actuator_airframe_point_m),
+    NUM_WHEN("strut_attach_m", "m", GT(0), actuator_strut_attach_m, "attach", lg_attach_strut),
+    NUM("force_n", "N", REQ, 0, GE(0), actuator_force_n),
+};
+static const lgSchema lg_actuator_schema = SCHEMA(lg_actuator_keys, lg_check_actuator);
+
+/* Order matters: type before side_stay/actuator, strut before the attach points. */
+static const lgKey lg_gear_keys[] = {
+    ENUM("type", lg_gear_types, type),
+    VEC("hinge_m", "m", REQ, hinge_m),
+    VEC("fold_direction", NULL, REQ | UNIT_VEC, fold_direction),
+    GROUP("strut", REQ, lg_link_schema, strut),
+    GROUP_SAME("extension", REQ, lg_extension_schema),
+    GROUP_SAME_WHEN("side_stay", lg_side_stay_schema, "type", lg_gear_four_bar),
+    GROUP_SAME("actuator", REQ, lg_actuator_schema),
+    GROUP("oleo", REQ, lg_oleo_schema, oleo),
+    GROUP("wheel", REQ, lg_wheel_schema, wheel),
+    GROUP("tyre", REQ, lg_tyre_schema, tyre),
+};
+#undef T
+static const lgSchema lg_gear_schema = SCHEMA(lg_gear_keys, NULL);
+
+#define T lgContactPointDef
+static const lgKey lg_contact_keys[] = {
+    STR("name", name),
+    VEC("position_m", "m", REQ, position_m),
+};
+#undef T
+static const lgSchema lg_contact_schema = {lg_contact_keys, sizeof lg_contact_keys / sizeof lg_contact_keys[0], NULL,
+                                           sizeof(lgContactPointDef), LG_MAX_CONTACT_POINTS,
+                                           offsetof(lgAirframeDef, contact_point_count)};
+
+#define T lgAirframeDef
+static const lgKey lg_inertia_keys[] = {
+    NUM("ixx_kgm2", "kg m^2", REQ, 0, GT(0), ixx_kgm2),
+    NUM("iyy_kgm2", "kg m^2", REQ, 0, GT(0), iyy_kgm2),
+    NUM("izz_kgm2", "kg m^2", REQ, 0, GT(0), izz_kgm2),
+    NUM("ixz_kgm2", "kg m^2", OPT, 0.0, ANY, ixz_kgm2),
+};
+static const lgSchema lg_inertia_schema = SCHEMA(lg_inertia_keys, NULL);
+
+static const lgKey lg_airframe_keys[] = {
+    NUM("mass_kg", "kg", REQ, 0, GT(0), mass_kg),
+    GROUP_SAME("inertia", REQ, lg_inertia_schema),
+    NUM("drag_area_m2", "m^2", OPT, 0.0, GE(0), drag_area_m2),
+    {.name = "contact_points", .kind = K_LIST, .flags = OPT, .sub = &lg_contact_schema,
+     .offset = offsetof(lgAirframeDef, contact_points)},
+};
+#undef T
+static const lgSchema lg_airframe_schema = SCHEMA(lg_airframe_keys, NULL);
+
+#define T lgModelDef
+static const lgKey lg_model_keys[] = {
+    STR("name", name),
+    NUM("collapse_angle_deg", "deg", REQ, 0, OPEN(0, 180), collapse_angle_deg),
+    GROUP("airframe", REQ, lg_airframe_schema, airframe),
+    {.name = "gears", .kind = K_GEARS, .flags = REQ},
+};
+#undef T
+static const lgSchema lg_model_schema = SCHEMA(lg_model_keys, NULL);
+
+#define T lgInitialDef
+static const lgKey lg_initial_keys[] = {
+    NUM("gear_height_m", "m", REQ, 0, GE(0), gear_height_m),
+    NUM("speed_mps", "m/s", REQ, 0, GE(0), speed_mps),
+    NUM("sink_rate_mps", "m/s", REQ, 0, ANY, sink_rate_mps),
+    NUM("roll_deg", "deg", OPT, 0.0, OPEN(-90, 90), roll_deg),
+    NUM("pitch_deg", "deg", OPT, 0.0, OPEN(-90, 90), pitch_deg),
+    NUM("yaw_deg", "deg", OPT, 0.0, ANY, yaw_deg),
+    NUM("roll_rate_dps", "deg/s", OPT, 0.0, ANY, roll_rate_dps),
+    NUM("pitch_rate_dps", "deg/s", OPT, 0.0, ANY, pitch_rate_dps),
+    NUM("yaw_rate_dps", "deg/s", OPT, 0.0, ANY, yaw_rate_dps),
+    BOOL("wheels_spinning", 0, wheels_spinning),
+};
+#undef T
+static const lgSchema lg_initial_schema = SCHEMA(lg_initial_keys, NULL);
+
+#define T lgEnvironmentDef
+static const lgKey lg_surface_keys[] = {
+    NUM("friction", NULL, REQ, 0, GE(0), surface_friction),
+};
+static const lgSchema lg_surface_schema = SCHEMA(lg_surface_keys, NULL);
+
+static const lgKey lg_lift_keys[] = {
+    NUM("fraction", NULL, OPT, 1.0, CLOSED(0, 1.5), lift_fraction),
+    NUM("reference_speed_mps", "m/s", OPT, 0.0, GE(0), lift_reference_speed_mps),
+};
+static const lgSchema lg_lift_schema = SCHEMA(lg_lift_keys, NULL);
+
+static const lgKey lg_gust_keys[] = {
+    NUM("roll_moment_nm", "N m", REQ, 0, ANY, gust_roll_moment_nm),
+    NUM("start_s", "s", REQ, 0, GE(0), gust_start_s),
+    NUM("duration_s", "s", REQ, 0, GT(0), gust_duration_s),
+};
+static const lgSchema lg_gust_schema = SCHEMA(lg_gust_keys, NULL);
+
+static const lgKey lg_environment_keys[] = {
+    NUM("gravity_mps2", "m/s^2", OPT, 9.80665, GT(0), gravity_mps2),
+    NUM("air_density_kgpm3", "kg/m^3", OPT, 1.225, GT(0), air_density_kgpm3),
+    GROUP_SAME("surface", REQ, lg_surface_schema),
+    GROUP_SAME("lift", OPT, lg_lift_schema),
+    GROUP_SAME("gust", OPT, lg_gust_schema),
+};
+#undef T
+static const lgSchema lg_environment_schema = SCHEMA(lg_environment_keys, NULL);
+
+#define T lgDropTestDef
+static const lgKey lg_drop_test_keys[] = {
+    STR("gear", gear),
+    NUM("carriage_mass_kg", "kg", REQ, 0, GT(0), carriage_mass_kg),
+};
+#undef T
+static const lgSchema lg_drop_test_schema = SCHEMA(lg_drop_test_keys, lg_check_drop_test);
+
+#define T lgScenarioDef
+static const lgKey lg_scenario_keys[] = {
+    STR("name", name),
+    {.name = "model", .kind = K_STR, .flags = REQ | NOSTORE},
+    NUM("duration_s", "s", REQ, 0, GT(0), duration_s),
+    NUM("dt_s", "s", REQ, 0, GT(0), dt_s),
+    NUM("output_interval_s", "s", OPT, 0.0, GT(0), output_interval_s),
+    BOOL("stop_on_collapse", 1, stop_on_collapse),
+    GROUP("initial", REQ, lg_initial_schema, initial),
+    GROUP("environment", REQ, lg_environment_schema, environment),
+    GROUP("drop_test", OPT, lg_drop_test_schema, drop_test),
+    {.name = "model_override", .kind = K_OVERRIDE, .flags = OPT},
+};
+#undef T
+static const lgSchema lg_scenario_schema = SCHEMA(lg_scenario_keys, lg_check_scenario);
+
+static const lgKey *lg_find_key(const lgSchema *sc, const char *name)
+{
+    for (size_t i = 0; i < sc->count; i++)
+        if (strcmp(sc->keys[i].name, name) == 0)
+            return &sc->keys[i];
+    return NULL;
+}
+
+static const char *lg_suggest_key(const lgSchema *sc, const char *word, char *buf, size_t n)
+{
+    const char *names[32];
+    size_t count = 0;
+    for (size_t i = 0; i < sc->count && count < 32; i++)
+        names[count++] = sc->keys[i].name;
+    return lg_suggest(word, names, count, buf, n);
+}
+
+/* ------------------------------------------------------------------ */
+/* Reading values                                                      */
+
+static int lg_read_number(lgCtx *c, const config_setting_t *s, const char *kp, double *v)
+{
+    char got[96];
+    switch (config_setting_type(s)) {
+    case CONFIG_TYPE_INT: *v = config_setting_get_int(s); break;
+    case CONFIG_TYPE_INT64: *v = (double)config_setting_get_int64(s); break;
+    case CONFIG_TYPE_FLOAT: *v = config_setting_get_float(s); break;
+    default: return lg_fail(c, s, "%s must be a number (got %s)", kp, lg_describe(s, got, sizeof got));
+    }
+    if (!isfinite(*v))
+        return lg_fail(c, s, "%s is not a finite number (got %g)", kp, *v);
+    return 0;
+}
+
+static const char *lg_op_text(lgOp op)
+{
+    switch (op) {
+    case R_GT: return ">";
+    case R_GE: return ">=";
+    case R_LT: return "<";
+    case R_LE: return "<=";
+    default: return "";
+    }
+}
+
+static int lg_check_range(lgCtx *c, const config_setting_t *s, const char *kp, const lgRange *r, double v)
+{
+    int ok = (r->lo_op != R_GT || v > r->lo) && (r->lo_op != R_GE || v >= r->lo) &&
+             (r->hi_op != R_LT || v < r->hi) && (r->hi_op != R_LE || v <= r->hi);
+    if (ok)
+        return 0;
+    char lo[32], hi[32], got[32], want[96];
+    lg_fmt_num(r->lo, lo, sizeof lo);
+    lg_fmt_num(r->hi, hi, sizeof hi);
+    if (r->lo_op != R_NONE && r->hi_op != R_NONE)
+        snprintf(want, sizeof want, "%s %s and %s %s", lg_op_text(r->lo_op), lo, lg_op_text(r->hi_op), hi);
+    else if (r->lo_op != R_NONE)
+        snprintf(want, sizeof want, "%s %s", lg_op_text(r->lo_op), lo);
+    else
+        snprintf(want, sizeof want, "%s %s", lg_op_text(r->hi_op), hi);
+    return lg_fail(c, s, "%s must be %s (got %s)", kp, want, lg_fmt_num(v, got, sizeof got));
+}
+
+static int lg_read_vec3(lgCtx *c, const config_setting_t *s, const char *kp, double v[3])
+{
+    char got[96];
+    int type = config_setting_type(s);
+    if ((type != CONFIG_TYPE_ARRAY && type != CONFIG_TYPE_LIST) || config_setting_length(s) != 3)
+        return lg_fail(c, s, "%s must be a vector of 3 numbers like [0.0, 1.0, 0.0] (got %s)", kp,
+                       lg_describe(s, got, sizeof got));
+    for (unsigned i = 0; i < 3; i++) {
+        char ep[LG_PATH_MAX + 8];
+        snprintf(ep, sizeof ep, "%s[%u]", kp, i);
+        int rc = lg_read_number(c, config_setting_get_elem(s, i), ep, &v[i]);
+        if (rc)
+            return rc;
+    }
+    return 0;
+}
+
+static int lg_read_enum(lgCtx *c, const config_setting_t *s, const char *kp, const char *const *names, int *out)
+{
+    char got[96], list[256] = "";
+    if (config_setting_type(s) == CONFIG_TYPE_STRING) {
+        const char *str = config_setting_get_string(s);
+        for (int i = 0; names[i]; i++)
+            if (strcmp(str, names[i]) == 0) {
+                *out = i;
+                return 0;
+            }
+        snprintf(got, sizeof got, "\"%.60s\"", str);
+    } else {
+        lg_describe(s, got, sizeof got);
+    }
+    for (int i = 0; names[i]; i++) {
+        strncat(list, i ? ", " : "", sizeof list - strlen(list) - 1);
+        strncat(list, names[i], sizeof list - strlen(list) - 1);
+    }
+    return lg_fail(c, s, "%s must be one of %s (got %s)", kp, list, got);
+}
+
+static int lg_read_string(lgCtx *c, const config_setting_t *s, const char *kp, char *dst, size_t size)
+{
+    char got[96];
+    if (config_setting_type(s) != CONFIG_TYPE_STRING)
+        return lg_fail(c, s, "%s must be a string (got %s)", kp, lg_describe(s, got, sizeof got));
+    const char *str = config_setting_get_string(s);
+    if (!str[0])
+        return lg_fail(c, s, "%s must not be empty", kp);
+    if (dst) {
+        if (strlen(str) >= size)
+            return lg_fail(c, s, "%s is too long (at most %zu characters)", kp, size - 1);
+        memcpy(dst, str, strlen(str) + 1);
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* The walker                                                          */
+
+static int lg_walk(lgCtx *c, const lgSchema *sc, config_setting_t *grp, const char *path, char *obj);
+
+static int lg_check_unknown(lgCtx *c, const lgSchema *sc, config_setting_t *grp, const char *path)
+{
+    int n = config_setting_length(grp);
+    for (int i = 0; i < n; i++) {
+        config_setting_t *s = config_setting_get_elem(grp, (unsigned)i);
+        const char *name = config_setting_name(s);
+        char hint[LG_NAME_MAX + 32];
+        if (lg_find_key(sc, name))
+            continue;
+        lg_suggest_key(sc, name, hint, sizeof hint);
+        if (path[0])
+            return lg_fail(c, s, "unknown key '%s' in %s%s", name, path, hint);
+        return lg_fail(c, s, "unknown key '%s'%s", name, hint);
+    }
+    return 0;
+}
+
+static int lg_walk_gears(lgCtx *c, config_setting_t *s, const char *kp, lgModelDef *m)
+{
+    char got[96];
+    if (!config_setting_is_group(s))
+        return lg_fail(c, s, "%s must be a group of gear groups (got %s)", kp, lg_describe(s, got, sizeof got));
+    int n = config_setting_length(s);
+    if (n < 1 || n > LG_MAX_GEARS)
+        return lg_fail(c, s, "%s must hold 1 to %d gear groups (got %d)", kp, LG_MAX_GEARS, n);
+    for (int i = 0; i < n; i++) {
+        config_setting_t *g = config_setting_get_elem(s, (unsigned)i);
+        lgGearDef *gear = &m->gears[i];
+        char gp[LG_PATH_MAX];
+        const char *file;
+        lg_join(gp, sizeof gp, kp, config_setting_name(g));
+        if (!config_setting_is_group(g))
+            return lg_fail(c, g, "%s must be a gear group (got %s)", gp, lg_describe(g, got, sizeof got));
+        if (strlen(config_setting_name(g)) >= LG_NAME_MAX)
+            return lg_fail(c, g, "gear name '%s' is too long (at most %d characters)", config_setting_name(g),
+                           LG_NAME_MAX - 1);
+        lg_default_gear(gear);
+        strcpy(gear->name, config_setting_name(g));
+        lg_origin_of(c, g, &file, &gear->source_line);
+        snprintf(gear->source_file, sizeof gear->source_file, "%s", file);
+        int rc = lg_walk(c, &lg_gear_schema, g, gp, (char *)gear);
+        if (rc)
+            return rc;
+    }
+    m->gear_count = n;
+    return 0;
+}
+
+static int lg_walk_list(lgCtx *c, const lgKey *k, config_setting_t *s, const char *kp, char *obj)
+{
+    char got[96];
+    const lgSchema *sub = k->sub;
+    int n = config_setting_length(s);
+    /* an empty list may be written () or [] */
+    if (config_setting_type(s) != CONFIG_TYPE_LIST && !(config_setting_type(s) == CONFIG_TYPE_ARRAY && n == 0))
+        return lg_fail(c, s, "%s must be a list of groups ( {...}, {...} ) (got %s)", kp,
+                       lg_describe(s, got, sizeof got));
+    if (n > sub->max)
+        return lg_fail(c, s, "%s holds %d entries, at most %d allowed", kp, n, sub->max);
+    for (int i = 0; i < n; i++) {
+        config_setting_t *e = config_setting_get_elem(s, (unsigned)i);
+        char ep[LG_PATH_MAX + 16];
+        snprintf(ep, sizeof ep, "%s[%d]", kp, i);
+        if (!config_setting_is_group(e))
+            return lg_fail(c, e, "%s must be a group (got %s)", ep, lg_describe(e, got, sizeof got));
+        int rc = lg_walk(c, sub, e, ep, obj + k->offset + (size_t)i * sub->elem_size);
+        if (rc)
+            return rc;
+    }
+    *(int *)(obj + sub->count_offset) = n;
+    return 0;
+}
+
+/* Default of an absent optional key. */
+static void lg_apply_default(lgCtx *c, const lgKey *k, char *obj)
+{
+    switch (k->kind) {
+    case K_NUM: *(double *)(obj + k->offset) = k->def; break;
+    case K_BOOL: *(bool *)(obj + k->offset) = k->def != 0.0; break;
+    case K_ENUM: *(int *)(obj + k->offset) = (int)k->def; break;
+    case K_GROUP: lg_walk(c, k->sub, NULL, "", obj + k->offset); break; /* defaults of its keys */
+    case K_LIST: *(int *)(obj + k->sub->count_offset) = 0; break;
+    default: break;
+    }
+}
+
+static int lg_read_key(lgCtx *c, const lgKey *k, config_setting_t *s, const char *kp, char *obj)
+{
+    char got[96];
+    int rc = 0;
+    switch (k->kind) {
+    case K_NUM: {
+        double v;
+        if ((rc = lg_read_number(c, s, kp, &v)) || (rc = lg_check_range(c, s, kp, &k->range, v)))
+            return rc;
+        *(double *)(obj + k->offset) = v;
+        return 0;
+    }
+    case K_BOOL:
+        if (config_setting_type(s) != CONFIG_TYPE_BOOL)
+            return lg_fail(c, s, "%s must be true or false (got %s)", kp, lg_describe(s, got, sizeof got));
+        *(bool *)(obj + k->offset) = config_setting_get_bool(s) != 0;
+        return 0;
+    case K_STR:
+        return lg_read_string(c, s, kp, (k->flags & NOSTORE) ? NULL : obj + k->offset, k->size);
+    case K_ENUM:
+        return lg_read_enum(c, s, kp, k->names, (int *)(obj + k->offset));
+    case K_VEC3: {
+        double v[3];
+        if ((rc = lg_read_vec3(c, s, kp, v)))
+            return rc;
+        if (k->flags & UNIT_VEC) {
+            double norm = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            if (!(norm > 0.0))
+                return lg_fail(c, s, "%s must not be the zero vector", kp);
+            for (int i = 0; i < 3; i++)
+                v[i] /= norm;
+        }
+        memcpy(obj + k->offset, v, sizeof v);
+        return 0;
+    }
+    case K_GROUP:
+        if (!config_setting_is_group(s))
+            return lg_fail(c, s, "%s must be a group { ... } (got %s)", kp, lg_describe(s, got, sizeof got));
+        return lg_walk(c, k->sub, s, kp, obj + k->offset);
+    case K_LIST:
+        return lg_walk_list(c, k, s, kp, obj);
+    case K_GEARS:
+        return lg_walk_gears(c, s, kp, (lgModelDef *)obj);
+    case K_OVERRIDE:
+        if (!config_setting_is_group(s))
+            return lg_fail(c, s, "%s must be a group { ... } (got %s)", kp, lg_describe(s, got, sizeof got));
+        return 0; /* merged into the model tree, validated there */
+    }
+    return 0;
+}
+
+/* Reads group `grp` (NULL: an absent optional group, only defaults apply)
+ * into obj with schema sc. path names the group in messages ("" = root). */
+static int lg_walk(lgCtx *c, const lgSchema *sc, config_setting_t *grp, const char *path, char *obj)
+{
+    int rc;
+    /* unknown keys first: a typo explains a "missing" key better than the missing message */
+    if (grp && (rc = lg_check_unknown(c, sc, grp, path)))
+        return rc;
+    for (size_t i = 0; i < sc->count; i++) {
+        const lgKey *k = &sc->keys[i];
+        config_setting_t *s = lg_member(grp, k->name);
+        char kp[LG_PATH_MAX], need[128] = "";
+        lg_join(kp, sizeof kp, path, k->name);
+        if (k->when) {
+            const lgKey *sel = lg_find_key(sc, k->when);
+            int v = *(int *)(obj + sel->offset);
+            if (v != k->when_value) {
+                if (s)
+                    return lg_fail(c, s, "%s is only used by %s = %s (%s is %s)", kp, sel->name,
+                                   sel->names[k->when_value], sel->name, sel->names[v]);
+                continue;
+            }
+            snprintf(need, sizeof need, " (needed by %s = %s)", sel->name, sel->names[k->when_value]);
+        }
+        if (s) {
+            if ((rc = lg_read_key(c, k, s, kp, obj)))
+                return rc;
+        } else if ((k->flags & REQ) && grp) {
+            int is_group = k->kind == K_GROUP || k->kind == K_GEARS;
+            char unit[48] = "";
+            if (k->unit)
+                snprintf(unit, sizeof unit, " (%s)", k->unit);
+            return lg_fail(c, grp, "%s%smissing required %s '%s'%s%s", path, path[0] ? ": " : "",
+                           is_group ? "group" : "key", k->name, unit, need);
+        } else if (!(k->flags & REQ)) {
+            lg_apply_default(c, k, obj);
+        }
+    }
+    if (grp && sc->check)
+        return sc->check(c, grp, path, obj);
+    return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* model_override: merge a scenario group into the model tree          */
+
+static int lg_copy_setting(lgCtx *c, config_setting_t *parent, const char *name, const config_setting_t *from)
+{
+    int type = config_setting_type(from);
+    config_setting_t *to = config_setting_add(parent, name, type);
+    char got[96];
+    if (!to)
+        return lg_fail(c, from, "cannot merge %s here (got %s)", name ? name : "element",
+                       lg_describe(from, got, sizeof got));
+    lgOrigin *o = lg_new_origin(c, config_setting_source_file(from) ? config_setting_source_file(from) : c->file,
+                                (int)config_setting_source_line(from), NULL);
+    if (!o)
+        return lg_fail(c, from, "out of memory");
+    config_setting_set_hook(to, o);
+    switch (type) {
+    case CONFIG_TYPE_INT: config_setting_set_int(to, config_setting_get_int(from)); break;
+    case CONFIG_TYPE_INT64: config_setting_set_int64(to, config_setting_get_int64(from)); break;
+    case CONFIG_TYPE_FLOAT: config_setting_set_float(to, config_setting_get_float(from)); break;
+    case CONFIG_TYPE_BOOL: config_setting_set_bool(to, config_setting_get_bool(from)); break;
+    case CONFIG_TYPE_STRING: config_setting_set_string(to, config_setting_get_string(from)); break;
+    default: {
+        int n = config_setting_length(from);
+        for (int i = 0; i < n; i++) {
+            const config_setting_t *e = config_setting_get_elem(from, (unsigned)i);
+            int rc = lg_copy_setting(c, to, type == CONFIG_TYPE_GROUP ? config_setting_name(e) : NULL, e);
+            if (rc)
+                return rc;
+        }
+    }
+    }
+    return 0;
+}
+
+/* Groups merge key by key; any other value replaces the model's. An override
+ * naming a gear the model does not have is an error (almost always a typo). */
+static int lg_merge(lgCtx *c, config_setting_t *dst, const config_setting_t *src, const char *path)
+{
+    int n = config_setting_length(src);
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *from = config_setting_get_elem(src, (unsigned)i);
+        const char *name = config_setting_name(from);
+        config_setting_t *to = config_setting_get_member(dst, name);
+        char kp[LG_PATH_MAX];
+        int rc;
+        lg_join(kp, sizeof kp, path, name);
+        if (!to && strcmp(path, "gears") == 0) {
+            const char *names[64];
+            char hint[LG_NAME_MAX + 32];
+            size_t count = lg_child_names(dst, names, 64);
+            return lg_fail(c, from, "model_override: unknown gear '%s' in gears%s", name,
+                           lg_suggest(name, names, count, hint, sizeof hint));
+        }
+        if (to && config_setting_is_group(to) && config_setting_is_group(from)) {
+            rc = lg_merge(c, to, from, kp);
+        } else {
+            if (to)
+                config_setting_remove(dst, name);
+            rc = lg_copy_setting(c, dst, name, from);
+        }
+        if (rc)
+            return rc;
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* --set PATH=VALUE                                                    */
+
+/* Parses "1,2,3" or "[1, 2, 3]". */
+static int lg_parse_vec3(const char *text, double v[3])
+{
+    const char *p = text;
+    while (*p == ' ')
+        p++;
+    int bracket = *p == '[';
+    if (bracket)
+        p++;
+    for (int i = 0; i < 3; i++) {
+        char *end;
+        v[i] = strtod(p, &end);
+        if (end == p || !isfinite(v[i]))
+            return -1;
+        p = end;
+        while (*p == ' ')
+            p++;
+        if (i < 2 && *p++ != ',')
+            return -1;
+    }
+    if (bracket && *p++ != ']')
+        return -1;
+    while (*p == ' ')
+        p++;
+    return *p ? -1 : 0;
+}
+
+/* Replaces (or creates) key k in grp with the --set value, typed by the schema. */
+static int lg_set_leaf(lgCtx *c, config_setting_t *grp, const lgKey *k, const char *value, const char *set,
+                       const char *shown)
+{
+    double num = 0.0, vec[3] = {0, 0, 0};
+    int type;
+    switch (k->kind) {
+    case K_NUM: {
+        char *end;
+        num = strtod(value, &end);
+        if (end == value || *end)
+            return lg_fail_text(c, NULL, "--set %s: %s must be a number (got \"%s\")", set, shown, value);
+        if (!isfinite(num))
+            return lg_fail_text(c, NULL, "--set %s: %s is not a finite number (got \"%s\")", set, shown, value);
+        type = CONFIG_TYPE_FLOAT;
+        break;
+    }
+    case K_BOOL:
+        if (strcmp(value, "true") && strcmp(value, "false"))
+            return lg_fail_text(c, NULL, "--set %s: %s must be true or false (got \"%s\")", set, shown, value);
+        type = CONFIG_TYPE_BOOL;
+        break;
+    case K_VEC3:
+        if (lg_parse_vec3(value, vec))
+            return lg_fail_text(c, NULL, "--set %s: %s must be 3 finite numbers like [0,1,0] or 0,1,0 (got \"%s\")", set,
+                                shown, value);
+        type = CONFIG_TYPE_ARRAY;
+        break;
+    default: /* K_STR, K_ENUM: validated like a file value by the walk */
+        type = CONFIG_TYPE_STRING;
+        break;
+    }
+    config_setting_remove(grp, k->name);
+    config_setting_t *s = config_setting_add(grp, k->name, type);
+    lgOrigin *o = lg_new_origin(c, NULL, 0, set);
+    if (!s || !o)
+        return lg_fail_text(c, NULL, "--set %s: cannot store the value", set);
+    config_setting_set_hook(s, o);
+    switch (type) {
+    case CONFIG_TYPE_FLOAT: config_setting_set_float(s, num); break;
+    case CONFIG_TYPE_BOOL: config_setting_set_bool(s, value[0] == 't'); break;
+    case CONFIG_TYPE_ARRAY:
+        for (int i = 0; i < 3; i++)
+            config_setting_set_float_elem(s, -1, vec[i]);
+        break;
+    default: {
+        /* allow --set name='"x"' as well as name=x */
+        size_t n = strlen(value);
+        if (n >= 2 && value[0] == '"' && value[n - 1] == '"') {
+            char buf[LG_PATH_MAX];
+            snprintf(buf, sizeof buf, "%.*s", (int)(n - 2), value + 1);
+            config_setting_set_string(s, buf);
+        } else {
+            config_setting_set_string(s, value);
+        }
+    }
+    }
+    return 0;
+}
+
+/* Applies one "PATH=VALUE" to tree cfg (schema root). prefix is "model" for
+ * the model tree, shown in messages; the path must follow the schema. */
+static int lg_apply_set(lgCtx *c, config_t *cfg, const lgSchema *root, const char *set, const char *prefix)
+{
+    const char *eq = strchr(set, '=');
+    char path[LG_PATH_MAX], shown[LG_PATH_MAX];
+    size_t skip = prefix[0] ? strlen(prefix) + 1 : 0;
+    if (!eq || eq == set)
+        return lg_fail_text(c, NULL, "--set %s: expected PATH=VALUE", set);
+    if ((size_t)(eq - set) >= sizeof path)
+        return lg_fail_text(c, NULL, "--set %s: path too long", set);
+    snprintf(path, sizeof path, "%.*s", (int)(eq - set), set);
+    snprintf(shown, sizeof shown, "%s", prefix);
+
+    const lgSchema *sc = root;
+    config_setting_t *grp = config_root_setting(cfg);
+    int in_gears = 0;
+    char *comp = path + skip;
+    for (;;) {
+        char *dot = strchr(comp, '.');
+        int last = dot == NULL;
+        char hint[LG_NAME_MAX + 32], parent[LG_PATH_MAX];
+        if (dot)
+            *dot = '\0';
+        if (!comp[0])
+            return lg_fail_text(c, NULL, "--set %s: empty key in path", set);
+        snprintf(parent, sizeof parent, "%s", shown);
+        lg_join(shown, sizeof shown, parent, comp);
+        if (in_gears) {
+            config_setting_t *g = config_setting_get_member(grp, comp);
+            if (!g || !config_setting_is_group(g)) {
+                const char *names[64];
+                size_t n = lg_child_names(grp, names, 64);
+                return lg_fail_text(c, NULL, "--set %s: unknown gear '%s' in %s%s", set, comp, parent,
+                                    lg_suggest(comp, names, n, hint, sizeof hint));
+            }
+            grp = g;
+            sc = &lg_gear_schema;
+            in_gears = 0;
+            if (last)
+                return lg_fail_text(c, NULL, "--set %s: %s is a group; name a key inside it", set, shown);
+            comp = dot + 1;
+            continue;
+        }
+        const lgKey *k = lg_find_key(sc, comp);
+        if (!k) {
+            lg_suggest_key(sc, comp, hint, sizeof hint);
+            if (parent[0])
+                return lg_fail_text(c, NULL, "--set %s: unknown key '%s' in %s%s", set, comp, parent, hint);
+            return lg_fail_text(c, NULL, "--set %s: unknown key '%s'%s", set, comp, hint);
+        }
+        if (k->kind == K_LIST || k->kind == K_OVERRIDE)
+            return lg_fail_text(c, NULL, "--set %s: %s cannot be set with --set", set, shown);
+        if (k->kind == K_GROUP || k->kind == K_GEARS) {
+            if (last)
+                return lg_fail_text(c, NULL, "--set %s: %s is a group; name a key inside it", set, shown);
+            config_setting_t *child = config_setting_get_member(grp, comp);
+            if (!child && k->kind == K_GEARS)
+                return lg_fail_text(c, NULL, "--set %s: the model has no gears group", set);
+            if (!child) {
+                /* absent optional group: create it, the walk then checks what it needs */
+                lgOrigin *o = lg_new_origin(c, NULL, 0, set);
+                child = config_setting_add(grp, comp, CONFIG_TYPE_GROUP);
+                if (!child || !o)
+                    return lg_fail_text(c, NULL, "--set %s: cannot create %s", set, shown);
+                config_setting_set_hook(child, o);
+            } else if (!config_setting_is_group(child)) {
+                char got[96];
+                return lg_fail(c, child, "%s must be a group { ... } (got %s)", shown + skip,
+                               lg_describe(child, got, sizeof got));
+            }
+            grp = child;
+            if (k->kind == K_GEARS)
+                in_gears = 1;
+            else
+                sc = k->sub;
+            comp = dot + 1;
+            continue;
+        }
+        if (!last)
+            return lg_fail_text(c, NULL, "--set %s: %s is a value, not a group", set, shown);
+        return lg_set_leaf(c, grp, k, eq + 1, set, shown);
+    }
+}
+
+/* ------------------------------------------------------------------ */
+/* Files and the public API                                            */
+
+/* `from` (may be NULL): the scenario's `model =` setting, named in the message. */
+static int lg_read_file(lgCtx *c, config_t *cfg, const char *path, const config_setting_t *from)
+{
+    FILE *f = fopen(path, "r");
+    int e = errno;
+    if (f) {
+        /* fopen succeeds on a folder; the first read says EISDIR */
+        errno = 0;
+        int unreadable = fgetc(f) == EOF && ferror(f);
+        e = errno;
+        fclose(f);
+        if (!unreadable) {
+            if (config_read_file(cfg, path) == CONFIG_TRUE)
+                return 0;
+            if (config_error_type(cfg) != CONFIG_ERR_FILE_IO) {
+                const char *file = config_error_file(cfg) ? config_error_file(cfg) : path;
+                return lg_fail_text(c, NULL, "%s:%d: %s", file, config_error_line(cfg), config_error_text(cfg));
+            }
+            e = errno ? errno : EIO;
+        }
+    }
+    if (from)
+        return lg_fail(c, from, "cannot read model file %s: %s", path, strerror(e));
+    return lg_fail_text(c, NULL, "cannot read %s: %s", path, strerror(e));
+}
+
+static int lg_copy_path(lgCtx *c, char *dst, const char *src)
+{
+    if (strlen(src) >= LG_PATH_MAX)
+        return lg_fail_text(c, NULL, "%s: path too long (at most %d characters)", src, LG_PATH_MAX - 1);
+    strcpy(dst, src);
+    return 0;
+}
+
+/* The model tree: merge override, apply model --sets, validate. */
+static int lg_build_model(lgCtx *c, config_t *mdl, const config_setting_t *override, const char *const *sets,
+                          int set_count, lgModelDef *out)
+{
+    int rc;
+    if (override && (rc = lg_merge(c, config_root_setting(mdl), override, "")))
+        return rc;
+    for (int i = 0; i < set_count; i++)
+        if (strncmp(sets[i], "model.", 6) == 0 && (rc = lg_apply_set(c, mdl, &lg_model_schema, sets[i], "model")))
+            return rc;
+    return lg_walk(c, &lg_model_schema, config_root_setting(mdl), "", (char *)out);
+}
+
+int lg_config_load_model(const char *model_path, lgModelDef *out, lgError *err)
+{
+    lgCtx c = {.err = err, .file = model_path};
+    config_t mdl;
+    int rc;
+    err->message[0] = '\0';
+    lg_default_model(out);
+    config_init(&mdl);
+    if (!(rc = lg_read_file(&c, &mdl, model_path, NULL)) && !(rc = lg_copy_path(&c, out->source_path, model_path)))
+        rc = lg_build_model(&c, &mdl, NULL, NULL, 0, out);
+    if (!rc && c.oom)
+        rc = lg_fail_text(&c, NULL, "out of memory");
+    config_destroy(&mdl);
+    lg_free_origins(&c);
+    return rc;
+}
+
+/* The model path is relative to the scenario file's folder. */
+static int lg_model_path(lgCtx *c, const char *scenario_path, const config_setting_t *ms, char *out)
+{
+    const char *model = config_setting_get_string(ms);
+    const char *slash = strrchr(scenario_path, '/');
+    int n;
+    if (model[0] == '/' || !slash)
+        n = snprintf(out, LG_PATH_MAX, "%s", model);
+    else
+        n = snprintf(out, LG_PATH_MAX, "%.*s/%s", (int)(slash - scenario_path), scenario_path, model);
+    if (n < 0 || n >= LG_PATH_MAX)
+        return lg_fail(c, ms, "model path too long (at most %d characters)", LG_PATH_MAX - 1);
+    return 0;
+}
+
+int lg_config_load_scenario(const char *scenario_path, const char *const *sets, int set_count, lgScenarioDef *out,
+                            lgError *err)
+{
+    lgCtx c = {.err = err, .file = scenario_path};
+    config_t scn, mdl;
+    char model_path[LG_PATH_MAX];
+    int rc;
+    err->message[0] = '\0';
+    lg_default_scenario(out);
+    config_init(&scn);
+    config_init(&mdl);
+
+    if ((rc = lg_read_file(&c, &scn, scenario_path, NULL)) || (rc = lg_copy_path(&c, out->source_path, scenario_path)))
+        goto done;
+    for (int i = 0; i < set_count; i++)
+        if (strncmp(sets[i], "model.", 6) != 0 && (rc = lg_apply_set(&c, &scn, &lg_scenario_schema, sets[i], "")))
+            goto done;
+    config_setting_t *root = config_root_setting(&scn);
+    if ((rc = lg_walk(&c, &lg_scenario_schema, root, "", (char *)out)))
+        goto done;
+
+    config_setting_t *ms = config_setting_get_member(root, "model"); /* a string: checked by the walk */
+    if ((rc = lg_model_path(&c, scenario_path, ms, model_path)) || (rc = lg_read_file(&c, &mdl, model_path, ms)) ||
+        (rc = lg_copy_path(&c, out->model.source_path, model_path)))
+        goto done;
+    c.file = model_path;
+    if ((rc = lg_build_model(&c, &mdl, config_setting_get_member(root, "model_override"), sets, set_count,
+                             &out->model)))
+        goto done;
+
+    if (out->drop_test.enabled) {
+        const char *names[LG_MAX_GEARS];
+        char hint[LG_NAME_MAX + 32];
+        int found = 0;
+        for (int i = 0; i < out->model.gear_count; i++) {
+            names[i] = out->model.gears[i].name;
+            found |= strcmp(names[i], out->drop_test.gear) == 0;
+        }
+        if (!found) {
+            c.file = scenario_path;
+            rc = lg_fail(&c, config_lookup(&scn, "drop_test.gear"), "drop_test.gear '%s' is not a gear of model %s%s",
+                         out->drop_test.gear, model_path,
+                         lg_suggest(out->drop_test.gear, names, (size_t)out->model.gear_count, hint, sizeof hint));
+        }
+    }
+done:
+    if (!rc && c.oom)
+        rc = lg_fail_text(&c, NULL, "out of memory");
+    config_destroy(&scn);
+    config_destroy(&mdl);
+    lg_free_origins(&c);
+    return rc;
+}

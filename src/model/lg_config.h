@@ -1,0 +1,22 @@
+/* lg_config.h - load model and scenario files (libconfig) into definition structs.
+ *
+ * Every key, its unit, range and default is listed in one schema table per
+ * group in lg_config.c (and in the README parameter table). Errors are a
+ * single line "FILE:LINE: what is wrong" (or "--set PATH=VALUE: ..."). */
+#ifndef LG_CONFIG_H
+#define LG_CONFIG_H
+
+#include "lg_model.h"
+
+/* Load a scenario file, its model (path relative to the scenario file's folder),
+ * merge the scenario's optional `model_override` group into the model tree,
+ * apply --set overrides (each "PATH=VALUE"; a leading "model." addresses the
+ * model tree, later ones win), validate, fill *out.
+ * Returns 0 on success, 2 on bad input with err->message filled. */
+int lg_config_load_scenario(const char *scenario_path, const char *const *sets, int set_count,
+                            lgScenarioDef *out, lgError *err);
+
+/* Load a model file alone (used by tests). Same return convention. */
+int lg_config_load_model(const char *model_path, lgModelDef *out, lgError *err);
+
+#endif

@@ -1,0 +1,188 @@
+/* lg_model.h - definition structs for everything a model and a scenario build.
+ *
+ * Each struct is plain data with units in every field name. The config loader
+ * (lg_config.c) fills them from libconfig files; the ODE builder (src/sim/)
+ * turns them into bodies, joints and force elements. Defaults come from the
+ * lg_default_* initialisers so a test can build a model without any file.
+ *
+ * Axes: model geometry in aircraft body axes, origin at the airframe centre
+ * of gravity: x forward, y right, z down. Angles in files are degrees. */
+#ifndef LG_MODEL_H
+#define LG_MODEL_H
+
+#include <stdbool.h>
+
+#include "../lgsim.h" /* lgError */
+
+#define LG_NAME_MAX 64
+#define LG_PATH_MAX 512
+#define LG_MAX_GEARS 8
+#define LG_MAX_CONTACT_POINTS 16
+
+typedef enum lgOleoLaw { lg_oleo_linear = 0, lg_oleo_polytropic = 1 } lgOleoLaw;
+
+/* Oleo-pneumatic shock absorber. Stroke s is compression from fully
+ * extended (s = 0, top-out) to fully closed (s = stroke_m, bottom-out). */
+typedef struct lgOleoDef {
+    lgOleoLaw law;
+    double stroke_m;                 /* usable stroke, bottom-out stop here */
+    /* linear law (HL-20 paper): F = K s + C s' */
+    double stiffness_npm;            /* K */
+    double damping_nspm;             /* C */
+    /* polytropic law (seed 002): F = F0 (1 - s/sm)^(-n ck) + sign(s') d s'^2 */
+    double preload_n;                /* F0, gas force at full extension */
+    double gas_length_m;             /* sm, stroke at which gas volume would vanish (> stroke_m) */
+    double polytropic_index;         /* n, 1.0 (isothermal) .. 1.4 (adiabatic) */
+    double ck;                       /* real-gas correction, 0.9 .. 1.1 */
+    double damping_compression_nspm2; /* d for s' > 0 */
+    double damping_rebound_nspm2;    /* d for s' < 0, usually larger */
+    /* both laws */
+    double seal_friction_n;          /* Coulomb seal friction magnitude, 0 = none */
+    double friction_velocity_mps;    /* rate over which seal friction is smoothed (tanh) */
+    double stop_stiffness_npm;       /* top-out/bottom-out stop spring */
+    double stop_damping_nspm;        /* stop damper (acts only while in a stop) */
+} lgOleoDef;
+
+typedef enum lgTyreVertical { lg_tyre_linear = 0, lg_tyre_pressure = 1 } lgTyreVertical;
+
+/* Tyre: vertical spring-damper on radial deflection, slip-ratio longitudinal
+ * force through a Magic-Formula-shaped curve, slip-angle lateral force,
+ * combined-slip friction circle, rolling resistance. */
+typedef struct lgTyreDef {
+    lgTyreVertical vertical;
+    double radius_m;                 /* unloaded outer radius */
+    double width_m;                  /* section width */
+    double stiffness_npm;            /* linear law */
+    double pressure_pa;              /* inflation (gauge) pressure, pressure law */
+    double damping_nspm;             /* radial damping */
+    double curve_b;                  /* Magic-Formula stiffness factor B */
+    double curve_c;                  /* shape factor C */
+    double curve_e;                  /* curvature factor E */
+    double cornering_per_rad;        /* lateral force slope per unit normal load, 1/rad */
+    double rolling_resistance;       /* rolling-resistance coefficient (force / normal load) */
+    double low_speed_mps;            /* below this ground speed slip uses this speed in the denominator */
+} lgTyreDef;
+
+typedef struct lgWheelDef {
+    double mass_kg;
+    double spin_inertia_kgm2;        /* about the axle */
+} lgWheelDef;
+
+typedef enum lgGearType { lg_gear_single_bar = 0, lg_gear_four_bar = 1 } lgGearType;
+typedef enum lgActuatorAttach { lg_attach_strut = 0, lg_attach_knee = 1 } lgActuatorAttach;
+
+/* A box-section link: mass = density * section * length, inertia of a box
+ * with a square section of side sqrt(section). */
+typedef struct lgLinkDef {
+    double length_m;
+    double section_m2;
+    double density_kgpm3;
+} lgLinkDef;
+
+typedef struct lgGearDef {
+    char name[LG_NAME_MAX];
+    char source_file[LG_PATH_MAX];   /* where the gear group was read, for messages */
+    int source_line;
+    lgGearType type;
+    /* strut: hinged at hinge_m, hangs straight down (+z body) when deployed */
+    double hinge_m[3];
+    double fold_direction[3];        /* direction the strut's lower end moves when folding (unit, body axes) */
+    lgLinkDef strut;
+    double extension_length_m;       /* axle below the strut's lower end at s = 0 */
+    double extension_mass_kg;        /* sprung-extension (piston + axle) mass */
+    /* four-bar side stay: two links from the strut to a second airframe hinge */
+    double stay_strut_attach_m;      /* distance along the strut from its hinge */
+    double stay_airframe_hinge_m[3];
+    lgLinkDef stay_upper;            /* from the airframe hinge to the knee */
+    lgLinkDef stay_lower;            /* from the knee to the strut */
+    bool knee_toward_strut_hinge;    /* which of the two knee solutions */
+    /* actuator */
+    lgActuatorAttach actuator_attach;
+    double actuator_airframe_point_m[3];
+    double actuator_strut_attach_m;  /* for attach = strut: distance along strut */
+    double actuator_force_n;         /* constant magnitude, > 0 pushes the ends apart */
+    /* the deployed stop at the strut hinge (strut cannot swing past deployed):
+     * a stiff rotational spring-damper applied implicitly by ODE */
+    double deployed_stop_stiffness_nmprad;
+    double deployed_stop_damping_nmsprad;
+    lgOleoDef oleo;
+    lgWheelDef wheel;
+    lgTyreDef tyre;
+} lgGearDef;
+
+typedef struct lgContactPointDef {
+    char name[LG_NAME_MAX];
+    double position_m[3];            /* body axes */
+} lgContactPointDef;
+
+typedef struct lgAirframeDef {
+    double mass_kg;
+    double ixx_kgm2, iyy_kgm2, izz_kgm2, ixz_kgm2;
+    double drag_area_m2;             /* Cd * S for the drag force 1/2 rho V^2 CdS */
+    int contact_point_count;
+    lgContactPointDef contact_points[LG_MAX_CONTACT_POINTS];
+} lgAirframeDef;
+
+typedef struct lgModelDef {
+    char name[LG_NAME_MAX];
+    char source_path[LG_PATH_MAX];
+    lgAirframeDef airframe;
+    double collapse_angle_deg;       /* a strut beyond this angle counts as collapsed */
+    int gear_count;
+    lgGearDef gears[LG_MAX_GEARS];
+} lgModelDef;
+
+/* Initial state of the airframe. The airframe is placed so that the lowest
+ * tyre bottom is gear_height_m above the surface. */
+typedef struct lgInitialDef {
+    double gear_height_m;
+    double speed_mps;                /* forward ground speed along earth x */
+    double sink_rate_mps;            /* downward speed, > 0 descending */
+    double roll_deg, pitch_deg, yaw_deg;
+    double roll_rate_dps, pitch_rate_dps, yaw_rate_dps;
+    bool wheels_spinning;            /* true: wheels start at rolling speed */
+} lgInitialDef;
+
+typedef struct lgEnvironmentDef {
+    double gravity_mps2;
+    double air_density_kgpm3;
+    double surface_friction;         /* peak tyre-surface friction coefficient */
+    double lift_fraction;            /* lift = fraction * weight (FAR 25.473: 1.0) */
+    double lift_reference_speed_mps; /* > 0: lift scales with (V / Vref)^2, capped at 1 */
+    double lift_reference_alpha_deg; /* angle of attack at which lift = fraction * weight */
+    double lift_zero_alpha_deg;      /* zero-lift angle of attack; equal to the reference = no alpha effect */
+    double gust_roll_moment_nm;      /* roll-gust moment pulse about body x, + rolls right wing down */
+    double gust_start_s;
+    double gust_duration_s;
+} lgEnvironmentDef;
+
+/* A carriage constrained to vertical motion (drop test rig). */
+typedef struct lgDropTestDef {
+    bool enabled;
+    char gear[LG_NAME_MAX];          /* the gear that is dropped; the others are removed */
+    double carriage_mass_kg;
+} lgDropTestDef;
+
+typedef struct lgScenarioDef {
+    char name[LG_NAME_MAX];
+    char source_path[LG_PATH_MAX];
+    lgModelDef model;
+    double duration_s;
+    double dt_s;
+    double output_interval_s;        /* sample spacing of timeseries.csv */
+    lgInitialDef initial;
+    lgEnvironmentDef environment;
+    lgDropTestDef drop_test;
+    bool stop_on_collapse;           /* end the run once a gear collapses and the airframe strikes */
+} lgScenarioDef;
+
+void lg_default_oleo(lgOleoDef *oleo);
+void lg_default_tyre(lgTyreDef *tyre);
+void lg_default_gear(lgGearDef *gear);
+void lg_default_model(lgModelDef *model);
+void lg_default_scenario(lgScenarioDef *scenario);
+
+/* Link mass and principal inertias about its centre (axis along the link). */
+double lg_link_mass_kg(const lgLinkDef *link);
+
+#endif

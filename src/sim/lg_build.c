@@ -1,0 +1,350 @@
+/* lg_build.c - turns a scenario definition into one ODE world: the airframe,
+ * each gear's linkage, oleo slider and wheel, placed at the initial state.
+ *
+ * Geometry is defined in body axes (x fwd, y right, z down, origin at the
+ * airframe CG). World axes are earth axes with z down; the surface is the
+ * plane z = 0. All bodies start with the airframe's orientation, so a link's
+ * direction in the airframe frame is also its direction in its own frame. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "../laws/lg_oleo.h"
+#include "../laws/lg_tyre.h"
+#include "lg_sim_internal.h"
+
+#define DEG (M_PI / 180.0)
+
+typedef struct lgPose {
+    double r[9]; /* body -> world rotation, row-major */
+    lgVec3 p;    /* world position of the airframe CG */
+} lgPose;
+
+static lgVec3 pose_dir(const lgPose *pose, lgVec3 v)
+{
+    const double *r = pose->r;
+    return lg_v3(r[0] * v.x + r[1] * v.y + r[2] * v.z, r[3] * v.x + r[4] * v.y + r[5] * v.z,
+                 r[6] * v.x + r[7] * v.y + r[8] * v.z);
+}
+
+static lgVec3 pose_point(const lgPose *pose, lgVec3 p) { return lg_v3_add(pose_dir(pose, p), pose->p); }
+
+/* Euler 3-2-1 (yaw, pitch, roll): body -> earth = Rz(psi) Ry(theta) Rx(phi). */
+static void euler_to_matrix(double roll, double pitch, double yaw, double *r)
+{
+    double cf = cos(roll), sf = sin(roll), ct = cos(pitch), st = sin(pitch), cp = cos(yaw), sp = sin(yaw);
+    r[0] = ct * cp; r[1] = sf * st * cp - cf * sp; r[2] = cf * st * cp + sf * sp;
+    r[3] = ct * sp; r[4] = sf * st * sp + cf * cp; r[5] = cf * st * sp - sf * cp;
+    r[6] = -st;     r[7] = sf * ct;                r[8] = cf * ct;
+}
+
+static void set_body_rotation(dBodyID body, const lgPose *pose)
+{
+    dMatrix3 m;
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++)
+            m[i * 4 + j] = pose->r[i * 3 + j];
+        m[i * 4 + 3] = 0.0;
+    }
+    dBodySetRotation(body, m);
+}
+
+/* Mass of a body whose long axis is `axis` (body axes): principal inertias
+ * i_axial about the axis and i_perp across it, rotated into the frame. */
+static void set_axisymmetric_mass(dBodyID body, double mass_kg, double i_axial, double i_perp, lgVec3 axis)
+{
+    lgVec3 u = lg_v3_unit(axis);
+    double uu[3] = {u.x, u.y, u.z};
+    double t[9];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            t[i * 3 + j] = i_perp * (i == j ? 1.0 : 0.0) + (i_axial - i_perp) * uu[i] * uu[j];
+    dMass m;
+    dMassSetParameters(&m, mass_kg, 0, 0, 0, t[0], t[4], t[8], t[1], t[2], t[5]);
+    dBodySetMass(body, &m);
+}
+
+/* Box link of square section: mass = rho A L; I_perp = m (L^2 + a^2)/12,
+ * I_axial = m a^2 / 6 with a = sqrt(A) (paper Table 1's bar element). */
+static dBodyID make_link(dWorldID world, const lgPose *pose, const lgLinkDef *link, lgVec3 from_b, lgVec3 to_b)
+{
+    dBodyID body = dBodyCreate(world);
+    double m = lg_link_mass_kg(link);
+    double a2 = link->section_m2;
+    double len = lg_v3_len(lg_v3_sub(to_b, from_b));
+    set_axisymmetric_mass(body, m, m * a2 / 6.0, m * (len * len + a2) / 12.0, lg_v3_sub(to_b, from_b));
+    lgVec3 c = pose_point(pose, lg_v3_scale(lg_v3_add(from_b, to_b), 0.5));
+    dBodySetPosition(body, c.x, c.y, c.z);
+    set_body_rotation(body, pose);
+    return body;
+}
+
+static dJointID make_hinge(dWorldID world, dBodyID b1, dBodyID b2, lgVec3 anchor_w, lgVec3 axis_w)
+{
+    dJointID j = dJointCreateHinge(world, 0);
+    dJointAttach(j, b1, b2);
+    dJointSetHingeAnchor(j, anchor_w.x, anchor_w.y, anchor_w.z);
+    dJointSetHingeAxis(j, axis_w.x, axis_w.y, axis_w.z);
+    return j;
+}
+
+static int gear_error(lgError *err, const lgGearDef *g, const char *what)
+{
+    snprintf(err->message, sizeof err->message, "%s:%d: gears.%s: %s", g->source_file[0] ? g->source_file : "model",
+             g->source_line, g->name, what);
+    return LG_BAD_INPUT;
+}
+
+/* Side-stay knee: intersection of circles about C (lower link) and B (upper
+ * link) in the fold plane; which of the two is a model choice. */
+static int solve_knee(const lgGearDef *g, lgVec3 a, lgVec3 c, lgVec3 b, lgVec3 fold_axis, lgVec3 *knee,
+                      double *offset_deg, lgError *err)
+{
+    char msg[512];
+    if (fabs(lg_v3_dot(lg_v3_sub(b, a), fold_axis)) > 1e-6)
+        return gear_error(err, g, "side_stay.airframe_hinge_m must lie in the gear's fold plane (the plane through hinge_m spanned by the strut and fold_direction)");
+    double l_low = g->stay_lower.length_m, l_up = g->stay_upper.length_m;
+    lgVec3 cb = lg_v3_sub(b, c);
+    double dist = lg_v3_len(cb);
+    if (dist >= l_low + l_up) {
+        snprintf(msg, sizeof msg,
+                 "side stay cannot close the loop: strut attachment to airframe hinge is %.4f m, the links reach %.4f m",
+                 dist, l_low + l_up);
+        return gear_error(err, g, msg);
+    }
+    if (dist <= fabs(l_low - l_up)) {
+        snprintf(msg, sizeof msg, "side stay links (%.4f m, %.4f m) cannot span %.4f m", l_low, l_up, dist);
+        return gear_error(err, g, msg);
+    }
+    double along = (l_low * l_low - l_up * l_up + dist * dist) / (2.0 * dist);
+    double h = sqrt(l_low * l_low - along * along);
+    lgVec3 u = lg_v3_scale(cb, 1.0 / dist);
+    lgVec3 perp = lg_v3_unit(lg_v3_cross(fold_axis, u));
+    lgVec3 mid = lg_v3_add(c, lg_v3_scale(u, along));
+    lgVec3 k1 = lg_v3_add(mid, lg_v3_scale(perp, h)), k2 = lg_v3_sub(mid, lg_v3_scale(perp, h));
+    bool k1_nearer = lg_v3_len(lg_v3_sub(k1, a)) < lg_v3_len(lg_v3_sub(k2, a));
+    *knee = (k1_nearer == g->knee_toward_strut_hinge) ? k1 : k2;
+    *offset_deg = asin(h / l_low) / DEG;
+    return LG_OK;
+}
+
+/* Lowest point of a wheel of radius r on an axle along axle_w, centred at c_w. */
+static double wheel_bottom_z(lgVec3 c_w, lgVec3 axle_w, double r)
+{
+    double az = axle_w.z;
+    return c_w.z + r * sqrt(fmax(1.0 - az * az, 0.0));
+}
+
+static lgVec3 gear_axle_b(const lgGearDef *g, lgVec3 strut_dir)
+{
+    return lg_v3_add(lg_v3_from(g->hinge_m), lg_v3_scale(strut_dir, g->strut.length_m + g->extension_length_m));
+}
+
+static int build_gear(lgSim *sim, lgGear *gear, const lgPose *pose, lgError *err)
+{
+    const lgGearDef *g = gear->def;
+    dWorldID w = sim->world;
+    lgVec3 d = lg_v3(0, 0, 1); /* deployed struts hang straight down */
+    lgVec3 f = lg_v3_unit(lg_v3_from(g->fold_direction));
+    if (fabs(lg_v3_dot(f, d)) > 1e-6)
+        return gear_error(err, g, "fold_direction must be perpendicular to the strut (no z component)");
+    lgVec3 axis = lg_v3_cross(d, f); /* + rotation about it moves the strut's lower end along f */
+    lgVec3 a = lg_v3_from(g->hinge_m);
+    lgVec3 strut_end = lg_v3_add(a, lg_v3_scale(d, g->strut.length_m));
+    lgVec3 axle = gear_axle_b(g, d);
+    lgVec3 axle_dir = lg_v3_unit(lg_v3_cross(d, lg_v3(1, 0, 0)));
+    gear->hinge_b = a;
+    gear->strut_dir_b = d;
+    gear->fold_dir_b = f;
+    gear->fold_axis_b = axis;
+
+    gear->strut = make_link(w, pose, &g->strut, a, strut_end);
+    gear->strut_hinge = make_hinge(w, gear->strut, sim->airframe, pose_point(pose, a), pose_dir(pose, axis));
+    /* The deployed stop: the strut cannot swing past straight down. A rigid
+     * stop would turn every contact into a step-size-dependent impulse, so
+     * it is a stiff spring-damper that ODE applies implicitly (manual:
+     * ERP = h k / (h k + c), CFM = 1 / (h k + c)), stable at any step. */
+    double h = sim->def.dt_s, k = g->deployed_stop_stiffness_nmprad, c = g->deployed_stop_damping_nmsprad;
+    dJointSetHingeParam(gear->strut_hinge, dParamLoStop, 0.0);
+    dJointSetHingeParam(gear->strut_hinge, dParamStopERP, h * k / (h * k + c));
+    dJointSetHingeParam(gear->strut_hinge, dParamStopCFM, 1.0 / (h * k + c));
+    dJointSetFeedback(gear->strut_hinge, &gear->strut_hinge_feedback);
+
+    /* sprung extension: a rod from the strut's end to the axle */
+    gear->extension = dBodyCreate(w);
+    {
+        double m = g->extension_mass_kg, len = g->extension_length_m, r = 0.5 * sqrt(g->strut.section_m2);
+        set_axisymmetric_mass(gear->extension, m, 0.5 * m * r * r, m * (3.0 * r * r + len * len) / 12.0, d);
+        lgVec3 c = pose_point(pose, lg_v3_add(strut_end, lg_v3_scale(d, 0.5 * len)));
+        dBodySetPosition(gear->extension, c.x, c.y, c.z);
+        set_body_rotation(gear->extension, pose);
+    }
+    gear->slider = dJointCreateSlider(w, 0);
+    dJointAttach(gear->slider, gear->extension, gear->strut);
+    lgVec3 dw = pose_dir(pose, d);
+    dJointSetSliderAxis(gear->slider, dw.x, dw.y, dw.z);
+
+    /* wheel spinning on the axle */
+    gear->wheel = dBodyCreate(w);
+    set_axisymmetric_mass(gear->wheel, g->wheel.mass_kg, g->wheel.spin_inertia_kgm2, 0.5 * g->wheel.spin_inertia_kgm2,
+                          axle_dir);
+    lgVec3 axle_w = pose_point(pose, axle);
+    dBodySetPosition(gear->wheel, axle_w.x, axle_w.y, axle_w.z);
+    set_body_rotation(gear->wheel, pose);
+    gear->axle = make_hinge(w, gear->wheel, gear->extension, axle_w, pose_dir(pose, axle_dir));
+    gear->unsprung_mass_kg = g->extension_mass_kg + g->wheel.mass_kg;
+
+    lgVec3 actuator_end_b;
+    if (g->type == lg_gear_four_bar) {
+        lgVec3 c = lg_v3_add(a, lg_v3_scale(d, g->stay_strut_attach_m));
+        lgVec3 b = lg_v3_from(g->stay_airframe_hinge_m);
+        lgVec3 knee;
+        int rc = solve_knee(g, a, c, b, axis, &knee, &gear->knee_offset_deg, err);
+        if (rc != LG_OK)
+            return rc;
+        gear->stay_lower = make_link(w, pose, &g->stay_lower, c, knee);
+        gear->stay_upper = make_link(w, pose, &g->stay_upper, knee, b);
+        lgVec3 axis_w = pose_dir(pose, axis);
+        gear->stay_strut_hinge = make_hinge(w, gear->stay_lower, gear->strut, pose_point(pose, c), axis_w);
+        gear->knee_hinge = make_hinge(w, gear->stay_upper, gear->stay_lower, pose_point(pose, knee), axis_w);
+        gear->stay_airframe_hinge = make_hinge(w, gear->stay_upper, sim->airframe, pose_point(pose, b), axis_w);
+        if (g->actuator_attach == lg_attach_knee) {
+            gear->actuator_body = gear->stay_lower;
+            actuator_end_b = knee;
+        } else {
+            gear->actuator_body = gear->strut;
+            actuator_end_b = lg_v3_add(a, lg_v3_scale(d, g->actuator_strut_attach_m));
+        }
+    } else {
+        gear->actuator_body = gear->strut;
+        actuator_end_b = lg_v3_add(a, lg_v3_scale(d, g->actuator_strut_attach_m));
+    }
+    gear->actuator_airframe_b = lg_v3_from(g->actuator_airframe_point_m);
+    if (lg_v3_len(lg_v3_sub(actuator_end_b, gear->actuator_airframe_b)) < 1e-3)
+        return gear_error(err, g, "actuator.airframe_point_m coincides with the actuator's linkage end");
+    lgVec3 end_w = pose_point(pose, actuator_end_b);
+    dVector3 local;
+    dBodyGetPosRelPoint(gear->actuator_body, end_w.x, end_w.y, end_w.z, local);
+    gear->actuator_local = lg_v3_ode(local);
+    return LG_OK;
+}
+
+/* Place the airframe so that the lowest tyre bottom is gear_height_m above
+ * the surface (z = 0, z down). */
+static lgPose initial_pose(const lgScenarioDef *sc, int first_gear, int gear_end)
+{
+    lgPose pose;
+    euler_to_matrix(sc->initial.roll_deg * DEG, sc->initial.pitch_deg * DEG, sc->initial.yaw_deg * DEG, pose.r);
+    pose.p = lg_v3(0, 0, 0);
+    double lowest = -INFINITY;
+    for (int i = first_gear; i < gear_end; i++) {
+        const lgGearDef *g = &sc->model.gears[i];
+        lgVec3 d = lg_v3(0, 0, 1);
+        lgVec3 axle_dir = lg_v3_unit(lg_v3_cross(d, lg_v3(1, 0, 0)));
+        double z = wheel_bottom_z(pose_point(&pose, gear_axle_b(g, d)), pose_dir(&pose, axle_dir), g->tyre.radius_m);
+        if (z > lowest)
+            lowest = z;
+    }
+    pose.p.z = -sc->initial.gear_height_m - lowest;
+    return pose;
+}
+
+static void set_initial_velocities(lgSim *sim, const lgPose *pose)
+{
+    const lgInitialDef *in = &sim->def.initial;
+    lgVec3 v_cg = lg_v3(in->speed_mps, 0.0, in->sink_rate_mps);
+    lgVec3 omega = pose_dir(pose, lg_v3(in->roll_rate_dps * DEG, in->pitch_rate_dps * DEG, in->yaw_rate_dps * DEG));
+    dBodyID bodies[6 * LG_MAX_GEARS + 1];
+    int count = 0;
+    bodies[count++] = sim->airframe;
+    for (int i = 0; i < sim->gear_count; i++) {
+        lgGear *g = &sim->gears[i];
+        dBodyID list[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
+        for (int k = 0; k < 5; k++)
+            if (list[k])
+                bodies[count++] = list[k];
+    }
+    for (int k = 0; k < count; k++) {
+        lgVec3 r = lg_v3_sub(lg_v3_ode(dBodyGetPosition(bodies[k])), pose->p);
+        lgVec3 v = lg_v3_add(v_cg, lg_v3_cross(omega, r));
+        dBodySetLinearVel(bodies[k], v.x, v.y, v.z);
+        dBodySetAngularVel(bodies[k], omega.x, omega.y, omega.z);
+    }
+    if (in->wheels_spinning) {
+        for (int i = 0; i < sim->gear_count; i++) {
+            lgGear *g = &sim->gears[i];
+            dVector3 axis;
+            dJointGetHingeAxis(g->axle, axis);
+            double spin = in->speed_mps / g->def->tyre.radius_m; /* + rolling forward = about -axle */
+            dBodySetAngularVel(g->wheel, omega.x - spin * axis[0], omega.y - spin * axis[1], omega.z - spin * axis[2]);
+        }
+    }
+}
+
+int lg_build_world(lgSim *sim, lgError *err)
+{
+    const lgScenarioDef *sc = &sim->def;
+    const lgModelDef *model = &sc->model;
+    sim->world = dWorldCreate();
+    dWorldSetGravity(sim->world, 0, 0, sc->environment.gravity_mps2);
+    dWorldSetERP(sim->world, 0.2);
+    dWorldSetCFM(sim->world, 1e-9);
+
+    int first = 0, end = model->gear_count;
+    if (sc->drop_test.enabled) {
+        for (int i = 0; i < model->gear_count; i++)
+            if (strcmp(model->gears[i].name, sc->drop_test.gear) == 0)
+                first = i, end = i + 1;
+    }
+    lgPose pose = initial_pose(sc, first, end);
+
+    sim->airframe = dBodyCreate(sim->world);
+    dMass m;
+    const lgAirframeDef *af = &model->airframe;
+    double mass = sc->drop_test.enabled ? sc->drop_test.carriage_mass_kg : af->mass_kg;
+    double scale = mass / af->mass_kg; /* a carriage keeps the airframe's radii of gyration */
+    /* ODE's off-diagonal entry is the product of inertia with its sign: -Ixz */
+    dMassSetParameters(&m, mass, 0, 0, 0, af->ixx_kgm2 * scale, af->iyy_kgm2 * scale, af->izz_kgm2 * scale, 0.0,
+                       -af->ixz_kgm2 * scale, 0.0);
+    dBodySetMass(sim->airframe, &m);
+    dBodySetPosition(sim->airframe, pose.p.x, pose.p.y, pose.p.z);
+    set_body_rotation(sim->airframe, &pose);
+    if (sc->drop_test.enabled) {
+        /* carriage on a vertical rail: no rotation, no horizontal motion */
+        sim->drop_rail = dJointCreateSlider(sim->world, 0);
+        dJointAttach(sim->drop_rail, sim->airframe, 0);
+        dJointSetSliderAxis(sim->drop_rail, 0, 0, 1);
+    }
+
+    sim->gear_count = 0;
+    for (int i = first; i < end; i++) {
+        lgGear *gear = &sim->gears[sim->gear_count++];
+        memset(gear, 0, sizeof *gear);
+        gear->def = &model->gears[i];
+        int rc = build_gear(sim, gear, &pose, err);
+        if (rc != LG_OK)
+            return rc;
+    }
+    sim->total_mass_kg = mass;
+    for (int i = 0; i < sim->gear_count; i++) {
+        lgGear *g = &sim->gears[i];
+        dBodyID list[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
+        for (int k = 0; k < 5; k++) {
+            if (!list[k])
+                continue;
+            dMass bm;
+            dBodyGetMass(list[k], &bm);
+            sim->total_mass_kg += bm.mass;
+        }
+    }
+    sim->surface_up_w = lg_v3(0, 0, -1);
+    set_initial_velocities(sim, &pose);
+    return LG_OK;
+}
+
+void lg_destroy_world(lgSim *sim)
+{
+    if (sim->world)
+        dWorldDestroy(sim->world);
+    sim->world = 0;
+}

@@ -1,0 +1,164 @@
+/* lg_sensors.c - what the gear's sensors read, the per-gear results (peaks,
+ * touchdown, collapse, energies) and the valid-range guard run every step. */
+#include <math.h>
+#include <stdio.h>
+
+#include "lg_sim_internal.h"
+
+lgVec3 lg_v3_ode(const dReal *v) { return lg_v3(v[0], v[1], v[2]); }
+
+lgVec3 lg_body_to_world_dir(dBodyID body, lgVec3 v)
+{
+    dVector3 r;
+    dBodyVectorToWorld(body, v.x, v.y, v.z, r);
+    return lg_v3_ode(r);
+}
+
+lgVec3 lg_world_to_body_dir(dBodyID body, lgVec3 v)
+{
+    dVector3 r;
+    dBodyVectorFromWorld(body, v.x, v.y, v.z, r);
+    return lg_v3_ode(r);
+}
+
+lgVec3 lg_body_point_world(dBodyID body, lgVec3 p)
+{
+    dVector3 r;
+    dBodyGetRelPointPos(body, p.x, p.y, p.z, r);
+    return lg_v3_ode(r);
+}
+
+lgVec3 lg_point_velocity(dBodyID body, lgVec3 p_world)
+{
+    dVector3 r;
+    dBodyGetPointVel(body, p_world.x, p_world.y, p_world.z, r);
+    return lg_v3_ode(r);
+}
+
+void lg_sensors_update(lgSim *sim)
+{
+    for (int i = 0; i < sim->gear_count; i++) {
+        lgGear *gear = &sim->gears[i];
+        const lgGearDef *def = gear->def;
+        lgGearSensors *now = &gear->now;
+        /* strut angle to the airframe, in the fold plane */
+        lgVec3 strut_w = lg_body_to_world_dir(gear->strut, gear->strut_dir_b);
+        lgVec3 strut_b = lg_world_to_body_dir(sim->airframe, strut_w);
+        now->strut_angle_deg =
+            atan2(lg_v3_dot(strut_b, gear->fold_dir_b), lg_v3_dot(strut_b, gear->strut_dir_b)) * 180.0 / M_PI;
+        /* stroke from the geometry: axle travel into the strut */
+        lgVec3 strut_end = lg_body_point_world(gear->strut, lg_v3_scale(gear->strut_dir_b, 0.5 * def->strut.length_m));
+        lgVec3 axle = lg_v3_ode(dBodyGetPosition(gear->wheel));
+        now->stroke_m = def->extension_length_m - lg_v3_dot(lg_v3_sub(axle, strut_end), strut_w);
+        lgVec3 v_axle = lg_v3_ode(dBodyGetLinearVel(gear->wheel));
+        lgVec3 v_end = lg_point_velocity(gear->strut, axle);
+        now->stroke_rate_mps = -lg_v3_dot(lg_v3_sub(v_axle, v_end), strut_w);
+        /* wheel: spin relative to the extension, + rolling forward (about -axle) */
+        dVector3 axis_raw;
+        dJointGetHingeAxis(gear->axle, axis_raw);
+        lgVec3 axis = lg_v3_unit(lg_v3_ode(axis_raw));
+        lgVec3 w_rel = lg_v3_sub(lg_v3_ode(dBodyGetAngularVel(gear->wheel)), lg_v3_ode(dBodyGetAngularVel(gear->extension)));
+        now->wheel_speed_radps = -lg_v3_dot(w_rel, axis);
+        /* lowest point of the unloaded tyre above the surface (z down) */
+        double az = lg_v3_dot(axis, sim->surface_up_w);
+        now->wheel_height_m = lg_v3_dot(axle, sim->surface_up_w) - def->tyre.radius_m * sqrt(fmax(1.0 - az * az, 0.0));
+        now->sink_speed_mps = -lg_v3_dot(v_axle, sim->surface_up_w);
+    }
+}
+
+static void update_max(double *peak, double value)
+{
+    if (fabs(value) > *peak)
+        *peak = fabs(value);
+}
+
+/* After each step: bearing loads from the joint feedback, peaks, energies. */
+void lg_results_update(lgSim *sim)
+{
+    double dt = sim->def.dt_s;
+    for (int i = 0; i < sim->gear_count; i++) {
+        lgGear *gear = &sim->gears[i];
+        lgGearSensors *now = &gear->now;
+        lgGearResults *res = &gear->results;
+        const dReal *f = gear->strut_hinge_feedback.f2; /* force on the airframe */
+        lgVec3 fb = lg_world_to_body_dir(sim->airframe, lg_v3_ode(f));
+        now->bearing_body_n[0] = fb.x, now->bearing_body_n[1] = fb.y, now->bearing_body_n[2] = fb.z;
+        now->bearing_force_n = lg_v3_len(fb);
+        if (now->tyre_normal_n > 0.0 && !res->touched) {
+            res->touched = true;
+            res->touchdown_s = sim->t_s;
+            res->touchdown_sink_mps = now->sink_speed_mps;
+        }
+        if (now->stroke_m > res->max_stroke_m)
+            res->max_stroke_m = now->stroke_m;
+        if (now->strut_angle_deg > res->max_strut_angle_deg)
+            res->max_strut_angle_deg = now->strut_angle_deg;
+        update_max(&res->peak_bearing_force_n, now->bearing_force_n);
+        update_max(&res->peak_tyre_normal_n, now->tyre_normal_n);
+        update_max(&res->peak_tyre_longitudinal_n, now->tyre_longitudinal_n);
+        update_max(&res->peak_tyre_lateral_n, now->tyre_lateral_n);
+        update_max(&res->peak_actuator_force_n, now->actuator_force_n);
+        update_max(&res->peak_oleo_force_n, now->oleo_force_n);
+        /* energy absorbed while compressing: the integral of F ds for s' > 0 */
+        if (now->stroke_rate_mps > 0.0)
+            res->oleo_energy_j += now->oleo_force_n * now->stroke_rate_mps * dt;
+        if (now->tyre_normal_n > 0.0 && now->sink_speed_mps > 0.0)
+            res->tyre_energy_j += now->tyre_normal_n * now->sink_speed_mps * dt;
+        if (!res->collapsed && now->strut_angle_deg > sim->def.model.collapse_angle_deg) {
+            res->collapsed = true;
+            res->collapse_s = sim->t_s;
+        }
+    }
+}
+
+static int out_of_range(lgSim *sim, lgError *err, const char *element, const char *what, double value)
+{
+    snprintf(err->message, sizeof err->message, "t=%.4f s: %s: %s (%.6g)", sim->t_s, element, what, value);
+    return LG_OUT_OF_RANGE;
+}
+
+static bool body_finite(dBodyID b)
+{
+    return b == 0 || (lg_v3_finite(lg_v3_ode(dBodyGetPosition(b))) && lg_v3_finite(lg_v3_ode(dBodyGetLinearVel(b))) &&
+                      lg_v3_finite(lg_v3_ode(dBodyGetAngularVel(b))));
+}
+
+/* Stops the run (exit 3) when a state is NaN or a physical limit is passed. */
+int lg_check_valid_range(lgSim *sim, lgError *err)
+{
+    char name[LG_NAME_MAX + 32];
+    if (!body_finite(sim->airframe))
+        return out_of_range(sim, err, "airframe", "state is not finite", NAN);
+    double speed = lg_v3_len(lg_v3_ode(dBodyGetLinearVel(sim->airframe)));
+    if (speed > 400.0)
+        return out_of_range(sim, err, "airframe", "speed above 400 m/s: the integration ran away", speed);
+    for (int i = 0; i < sim->gear_count; i++) {
+        lgGear *g = &sim->gears[i];
+        const lgGearDef *def = g->def;
+        dBodyID bodies[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
+        for (int k = 0; k < 5; k++) {
+            if (!body_finite(bodies[k])) {
+                snprintf(name, sizeof name, "gears.%s", def->name);
+                return out_of_range(sim, err, name, "body state is not finite", NAN);
+            }
+        }
+        const lgGearSensors *now = &g->now;
+        if (!isfinite(now->oleo_force_n) || !isfinite(now->tyre_normal_n)) {
+            snprintf(name, sizeof name, "gears.%s.%s", def->name, isfinite(now->oleo_force_n) ? "tyre" : "oleo");
+            return out_of_range(sim, err, name, "force is not finite", NAN);
+        }
+        if (now->stroke_m > def->oleo.stroke_m + 0.05 || now->stroke_m < -0.05) {
+            snprintf(name, sizeof name, "gears.%s.oleo", def->name);
+            return out_of_range(sim, err, name, "stroke more than 0.05 m outside its stops, m", now->stroke_m);
+        }
+        if (now->tyre_deflection_m > 0.9 * def->tyre.radius_m) {
+            snprintf(name, sizeof name, "gears.%s.tyre", def->name);
+            return out_of_range(sim, err, name, "deflection beyond 90% of the tyre radius, m", now->tyre_deflection_m);
+        }
+        if (fabs(now->wheel_speed_radps) * def->tyre.radius_m > 2.0 * speed + 50.0) {
+            snprintf(name, sizeof name, "gears.%s.wheel", def->name);
+            return out_of_range(sim, err, name, "wheel spin runaway, rad/s", now->wheel_speed_radps);
+        }
+    }
+    return LG_OK;
+}

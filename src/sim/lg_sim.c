@@ -1,0 +1,280 @@
+/* lg_sim.c - the public API: create from files, step, run, read results. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "../laws/lg_oleo.h"
+#include "../laws/lg_stability.h"
+#include "../laws/lg_tyre.h"
+#include "../model/lg_config.h"
+#include "lg_sim_internal.h"
+
+/* Nonlinear margins: the gas spring stiffens and the orifice damping grows
+ * beyond the values used for the step limit, so keep this fraction of it. */
+static const double k_step_safety = 0.8;
+
+static int ode_users = 0;
+
+static void ode_acquire(void)
+{
+    if (ode_users++ == 0)
+        dInitODE2(0);
+}
+
+static void ode_release(void)
+{
+    if (--ode_users == 0)
+        dCloseODE();
+}
+
+/* Line of `key = ` in a file, for messages about values only the whole
+ * model can judge (0 when not found). */
+static int find_key_line(const char *path, const char *key)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char line[1024];
+    int n = 0, found = 0;
+    size_t len = strlen(key);
+    while (fgets(line, sizeof line, f)) {
+        n++;
+        const char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (strncmp(p, key, len) == 0 && (p[len] == ' ' || p[len] == '=' || p[len] == ':')) {
+            found = n;
+            break;
+        }
+    }
+    fclose(f);
+    return found;
+}
+
+/* Largest stable step of the stiffest explicit elements: each gear's
+ * unsprung mass between its tyre and its oleo, and in the bottom-out stop. */
+static double largest_stable_step(const lgSim *sim, const char **element)
+{
+    double best = INFINITY;
+    double rate = fmax(sim->def.initial.sink_rate_mps, 1.0) * 1.5;
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const lgOleoDef *oleo = &g->def->oleo;
+        double kt = lg_tyre_vertical_stiffness_npm(&g->def->tyre), ct = g->def->tyre.damping_nspm;
+        double ko = lg_oleo_stiffness_npm(oleo, oleo->stroke_m), co = lg_oleo_damping_nspm(oleo, rate);
+        double m = g->unsprung_mass_kg;
+        double h_travel = lg_stable_step_s(m, kt + ko, ct + co);
+        double h_stop = lg_stable_step_s(m, kt + oleo->stop_stiffness_npm, ct + co + oleo->stop_damping_nspm);
+        double h = k_step_safety * fmin(h_travel, h_stop);
+        if (h < best) {
+            best = h;
+            *element = g->def->name;
+        }
+    }
+    return best;
+}
+
+lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set_count, lgError *err)
+{
+    lgSim *sim = calloc(1, sizeof *sim);
+    if (!sim) {
+        snprintf(err->message, sizeof err->message, "%s: out of memory", scenario_path);
+        return NULL;
+    }
+    if (lg_config_load_scenario(scenario_path, sets, set_count, &sim->def, err) != 0) {
+        free(sim);
+        return NULL;
+    }
+    ode_acquire();
+    if (lg_build_world(sim, err) != LG_OK) {
+        lg_sim_destroy(sim);
+        return NULL;
+    }
+    const char *element = "";
+    double h_max = largest_stable_step(sim, &element);
+    if (sim->def.dt_s > h_max) {
+        snprintf(err->message, sizeof err->message,
+                 "%s:%d: dt_s = %g s is too large for gears.%s (tyre and oleo on the %.0f kg unsprung mass): "
+                 "the largest stable step is %.3g s",
+                 scenario_path, find_key_line(scenario_path, "dt_s"), sim->def.dt_s, element,
+                 sim->gears[0].unsprung_mass_kg, h_max);
+        lg_sim_destroy(sim);
+        return NULL;
+    }
+    lg_elements_register(sim);
+    sim->end_reason = "duration";
+    sim->prev_vel_w = lg_v3_ode(dBodyGetLinearVel(sim->airframe));
+    sim->prev_omega_b = lg_world_to_body_dir(sim->airframe, lg_v3_ode(dBodyGetAngularVel(sim->airframe)));
+    double interval = sim->def.output_interval_s > 0.0 ? sim->def.output_interval_s : sim->def.dt_s;
+    sim->sample_every_steps = (long)fmax(1.0, floor(interval / sim->def.dt_s + 0.5));
+    lg_sensors_update(sim);
+    return sim;
+}
+
+void lg_sim_destroy(lgSim *sim)
+{
+    if (!sim)
+        return;
+    if (sim->world) {
+        lg_destroy_world(sim);
+        ode_release();
+    }
+    if (sim->timeseries_file)
+        fclose(sim->timeseries_file);
+    if (sim->states_file)
+        fclose(sim->states_file);
+    free(sim);
+}
+
+/* Airframe contact with the surface ends the run as a result. */
+static void check_belly_strike(lgSim *sim)
+{
+    const lgAirframeDef *af = &sim->def.model.airframe;
+    for (int i = 0; i < af->contact_point_count; i++) {
+        lgVec3 p = lg_body_point_world(sim->airframe, lg_v3_from(af->contact_points[i].position_m));
+        if (lg_v3_dot(p, sim->surface_up_w) <= 0.0) {
+            sim->finished = true;
+            sim->end_reason = "belly_strike";
+            sim->belly_strike_s = sim->t_s;
+            snprintf(sim->belly_point, sizeof sim->belly_point, "%s", af->contact_points[i].name);
+            return;
+        }
+    }
+}
+
+static int step_once(lgSim *sim, lgError *err)
+{
+    lg_sensors_update(sim);
+    for (int i = 0; i < sim->element_count; i++)
+        sim->elements[i]->cls->apply(sim->elements[i], sim);
+    if (sim->timeseries_file && sim->steps % sim->sample_every_steps == 0)
+        lg_output_sample(sim);
+    dWorldStep(sim->world, sim->def.dt_s);
+    sim->t_s = (double)(++sim->steps) * sim->def.dt_s; /* no drift from summing dt */
+    lgVec3 v = lg_v3_ode(dBodyGetLinearVel(sim->airframe));
+    lgVec3 w = lg_world_to_body_dir(sim->airframe, lg_v3_ode(dBodyGetAngularVel(sim->airframe)));
+    sim->accel_b = lg_world_to_body_dir(sim->airframe, lg_v3_scale(lg_v3_sub(v, sim->prev_vel_w), 1.0 / sim->def.dt_s));
+    sim->omega_dot_b = lg_v3_scale(lg_v3_sub(w, sim->prev_omega_b), 1.0 / sim->def.dt_s);
+    sim->prev_vel_w = v;
+    sim->prev_omega_b = w;
+    lg_results_update(sim);
+    int rc = lg_check_valid_range(sim, err);
+    if (rc != LG_OK)
+        return rc;
+    check_belly_strike(sim);
+    if (sim->t_s >= sim->def.duration_s - 0.5 * sim->def.dt_s)
+        sim->finished = true;
+    return LG_OK;
+}
+
+int lg_sim_step(lgSim *sim, double host_dt_s, lgError *err)
+{
+    long n = (long)floor(host_dt_s / sim->def.dt_s + 0.5);
+    for (long i = 0; i < n && !sim->finished; i++) {
+        int rc = step_once(sim, err);
+        if (rc != LG_OK)
+            return rc;
+    }
+    return LG_OK;
+}
+
+bool lg_sim_finished(const lgSim *sim) { return sim->finished; }
+double lg_sim_time_s(const lgSim *sim) { return sim->t_s; }
+bool lg_sim_collapsed(const lgSim *sim)
+{
+    for (int i = 0; i < sim->gear_count; i++)
+        if (sim->gears[i].results.collapsed)
+            return true;
+    return false;
+}
+const char *lg_sim_scenario_name(const lgSim *sim) { return sim->def.name; }
+const char *lg_sim_output_dir(const lgSim *sim) { return sim->out_dir; }
+
+void lg_sim_set_external_wrench(lgSim *sim, const double force_n[3], const double moment_nm[3])
+{
+    for (int i = 0; i < 3; i++) {
+        sim->external_force_b[i] = force_n[i];
+        sim->external_moment_b[i] = moment_nm[i];
+    }
+}
+
+int lg_sim_gear_count(const lgSim *sim) { return sim->gear_count; }
+
+void lg_sim_gear_state(const lgSim *sim, int i, lgGearState *out)
+{
+    const lgGear *g = &sim->gears[i];
+    const lgGearSensors *now = &g->now;
+    *out = (lgGearState){
+        .name = g->def->name,
+        .wheel_height_m = now->wheel_height_m,
+        .strut_angle_deg = now->strut_angle_deg,
+        .stroke_m = now->stroke_m,
+        .bearing_force_n = now->bearing_force_n,
+        .tyre_normal_n = now->tyre_normal_n,
+        .tyre_longitudinal_n = now->tyre_longitudinal_n,
+        .tyre_lateral_n = now->tyre_lateral_n,
+        .slip_ratio = now->slip_ratio,
+        .wheel_speed_radps = now->wheel_speed_radps,
+        .in_contact = now->tyre_normal_n > 0.0,
+        .collapsed = g->results.collapsed,
+    };
+}
+
+static double wall_clock_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int lg_sim_run(lgSim *sim, const char *out_dir, lgError *err)
+{
+    char dir[LG_PATH_MAX];
+    if (out_dir)
+        snprintf(dir, sizeof dir, "%s", out_dir);
+    else
+        snprintf(dir, sizeof dir, "out/%s", sim->def.name);
+    int rc = lg_output_open(sim, dir, err);
+    if (rc != LG_OK)
+        return rc;
+    double start = wall_clock_s();
+    while (!sim->finished) {
+        rc = step_once(sim, err);
+        if (rc != LG_OK)
+            break;
+    }
+    sim->wall_s = wall_clock_s() - start;
+    if (rc == LG_OK)
+        lg_output_sample(sim); /* the final state */
+    lgError close_err;
+    int close_rc = lg_output_close(sim, rc == LG_OK, err->message, &close_err);
+    if (rc == LG_OK && close_rc != LG_OK) {
+        *err = close_err;
+        return close_rc;
+    }
+    return rc;
+}
+
+void lg_sim_print_summary(const lgSim *sim, FILE *to)
+{
+    fprintf(to, "%s (%s): %.3f s simulated in %ld steps of %g s, %.3f s wall, ended by %s", sim->def.name,
+            sim->def.model.name, sim->t_s, sim->steps, sim->def.dt_s, sim->wall_s, sim->end_reason);
+    if (strcmp(sim->end_reason, "belly_strike") == 0)
+        fprintf(to, " (%s at %.3f s)", sim->belly_point, sim->belly_strike_s);
+    fprintf(to, "\n%-12s %10s %10s %11s %13s %12s %s\n", "gear", "touch_s", "stroke_m", "angle_deg", "bearing_kN",
+            "tyre_kN", "state");
+    for (int i = 0; i < sim->gear_count; i++) {
+        const lgGear *g = &sim->gears[i];
+        const lgGearResults *r = &g->results;
+        char touch[32];
+        if (r->touched)
+            snprintf(touch, sizeof touch, "%.3f", r->touchdown_s);
+        else
+            snprintf(touch, sizeof touch, "-");
+        fprintf(to, "%-12s %10s %10.4f %11.2f %13.1f %12.1f %s\n", g->def->name, touch, r->max_stroke_m,
+                r->max_strut_angle_deg, r->peak_bearing_force_n / 1000.0, r->peak_tyre_normal_n / 1000.0,
+                r->collapsed ? "COLLAPSED" : "held");
+    }
+    fprintf(to, "verdict: %s\n", lg_sim_collapsed(sim) ? "a gear collapsed" : "no gear collapsed");
+}

@@ -1,0 +1,154 @@
+/* lg_sim_internal.h - the simulation's internals, shared by src/sim/ and src/io/.
+ *
+ * ODE handles live inside our structs. Every force law is a force element:
+ * a small struct whose first member is lgElement, with a const class table
+ * holding its apply function; the step loop calls every element's apply
+ * before each dWorldStep (ODE clears its force accumulators every step). */
+#ifndef LG_SIM_INTERNAL_H
+#define LG_SIM_INTERNAL_H
+
+#include <ode/ode.h>
+
+#include "../lgsim.h"
+#include "../model/lg_model.h"
+#include "../util/lg_vec.h"
+
+typedef struct lgSim lgSim;
+typedef struct lgElement lgElement;
+
+typedef struct lgElementClass {
+    const char *kind;                              /* "oleo", "tyre", "actuator", "airframe_loads" */
+    void (*apply)(lgElement *element, lgSim *sim); /* add this step's forces */
+} lgElementClass;
+
+struct lgElement {
+    const lgElementClass *cls;
+    int gear_index; /* -1 for airframe elements */
+};
+
+/* What each gear's sensors read this step (updated before the forces). */
+typedef struct lgGearSensors {
+    double wheel_height_m;     /* lowest point of the unloaded tyre above the surface */
+    double strut_angle_deg;    /* strut to airframe, 0 = deployed, + folding */
+    double stroke_m, stroke_rate_mps;
+    double oleo_force_n;
+    double bearing_force_n;    /* strut-to-airframe hinge load (joint feedback), previous step */
+    double bearing_body_n[3];  /* its components in body axes, force on the airframe */
+    double tyre_normal_n, tyre_longitudinal_n, tyre_lateral_n;
+    double tyre_deflection_m;
+    double slip_ratio, slip_angle_deg;
+    double wheel_speed_radps;  /* spin relative to the axle, + rolling forward */
+    double actuator_force_n, actuator_length_m;
+    double contact_world_m[3];
+    double tyre_force_world_n[3];
+    double actuator_a_world_m[3], actuator_b_world_m[3];
+    double sink_speed_mps;     /* wheel-centre speed toward the surface */
+} lgGearSensors;
+
+typedef struct lgGearResults {
+    bool touched;
+    double touchdown_s;
+    double touchdown_sink_mps;
+    double max_stroke_m;
+    double max_strut_angle_deg;
+    double peak_bearing_force_n;
+    double peak_tyre_normal_n, peak_tyre_longitudinal_n, peak_tyre_lateral_n;
+    double peak_actuator_force_n;
+    double peak_oleo_force_n;
+    double oleo_energy_j;      /* work done on the oleo while compressing */
+    double tyre_energy_j;      /* work done on the tyre while compressing */
+    bool collapsed;
+    double collapse_s;
+} lgGearResults;
+
+typedef struct lgGear {
+    const lgGearDef *def;
+    dBodyID strut, extension, wheel, stay_lower, stay_upper; /* stays 0 for single bar */
+    dJointID strut_hinge, slider, axle, stay_strut_hinge, knee_hinge, stay_airframe_hinge;
+    dJointFeedback strut_hinge_feedback;
+    /* body-axis geometry fixed at build time */
+    lgVec3 hinge_b, strut_dir_b, fold_dir_b, fold_axis_b;
+    lgVec3 actuator_airframe_b;       /* actuator end on the airframe */
+    dBodyID actuator_body;            /* linkage body carrying the other end */
+    lgVec3 actuator_local;            /* that end in the linkage body's frame */
+    double knee_offset_deg;           /* side stay off dead centre at build */
+    double unsprung_mass_kg;
+    lgGearSensors now;
+    lgGearResults results;
+} lgGear;
+
+/* Force elements */
+typedef struct lgOleoElement { lgElement base; } lgOleoElement;
+typedef struct lgTyreElement { lgElement base; } lgTyreElement;
+typedef struct lgActuatorElement { lgElement base; } lgActuatorElement;
+typedef struct lgAirframeLoads { lgElement base; } lgAirframeLoads;
+
+typedef struct lgSample {
+    double *values;
+    int count, capacity; /* rows */
+} lgSample;
+
+struct lgSim {
+    lgScenarioDef def;
+    dWorldID world;
+    dBodyID airframe;
+    dJointID drop_rail;        /* drop test: the carriage's vertical slider to the world */
+    double total_mass_kg;
+    int gear_count;
+    lgGear gears[LG_MAX_GEARS];
+    int element_count;
+    lgElement *elements[4 * LG_MAX_GEARS + 2];
+    lgOleoElement oleo_elements[LG_MAX_GEARS];
+    lgTyreElement tyre_elements[LG_MAX_GEARS];
+    lgActuatorElement actuator_elements[LG_MAX_GEARS];
+    lgAirframeLoads airframe_loads;
+    /* surface: plane through origin with upward normal (world z down) */
+    lgVec3 surface_up_w;
+    double external_force_b[3], external_moment_b[3];
+    double lift_n;             /* this step's lift, for the outputs */
+    /* time keeping */
+    double t_s;
+    long steps;
+    bool finished;
+    const char *end_reason;    /* "duration", "belly_strike", "stopped" */
+    char belly_point[LG_NAME_MAX];
+    double belly_strike_s;
+    double wall_s;
+    /* previous-step velocity for body accelerations */
+    lgVec3 prev_vel_w, prev_omega_b, accel_b, omega_dot_b;
+    double initial_energy_j;   /* drop test energy at the start */
+    double initial_height_m;
+    /* output (lg_output.c) */
+    char out_dir[LG_PATH_MAX];
+    long sample_every_steps;
+    FILE *timeseries_file, *states_file;
+};
+
+/* Builder (lg_build.c) */
+int lg_build_world(lgSim *sim, lgError *err);
+void lg_destroy_world(lgSim *sim);
+
+/* Elements (lg_elements.c) */
+void lg_elements_register(lgSim *sim);
+
+/* Sensors (lg_sensors.c) */
+void lg_sensors_update(lgSim *sim);
+void lg_results_update(lgSim *sim);
+int lg_check_valid_range(lgSim *sim, lgError *err);
+
+/* Output files (src/io/lg_output.c) */
+int lg_output_open(lgSim *sim, const char *dir, lgError *err);
+void lg_output_sample(lgSim *sim);
+/* ok: rename to final names and write summary.json; else keep the partial
+ * series and write error.txt with the reason. */
+int lg_output_close(lgSim *sim, bool ok, const char *reason, lgError *err);
+void lg_airframe_euler(dBodyID body, double *roll, double *pitch, double *yaw);
+
+/* Frames: body-axis <-> world conversions on the airframe */
+lgVec3 lg_body_to_world_dir(dBodyID body, lgVec3 v);
+lgVec3 lg_body_point_world(dBodyID body, lgVec3 p);
+lgVec3 lg_world_to_body_dir(dBodyID body, lgVec3 v);
+lgVec3 lg_point_velocity(dBodyID body, lgVec3 p_world);
+lgVec3 lg_v3_ode(const dReal *v);
+
+#endif
