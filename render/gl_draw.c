@@ -85,19 +85,16 @@ static void make_cone(lgrMesh *m, const float rgb[3])
 
 static GLuint ground_texture(void)
 {
-    /* 4 m x 4 m repeat: 2 m checker of two asphalt shades plus a faint grid
-     * line and deterministic grain; modulated by the vertex colour */
-    enum { N = 128 };
+    /* 4 m x 4 m repeat: 2 m checker of two asphalt shades and a faint joint
+     * line; flat shades on purpose (grain would cost PNG time for nothing).
+     * Modulated by the vertex colour. */
+    enum { N = 64 };
     static unsigned char img[N * N];
-    unsigned seed = 12345;
     for (int y = 0; y < N; y++)
         for (int x = 0; x < N; x++) {
-            seed = seed * 1103515245u + 12345u;
-            int grain = (int)((seed >> 16) % 17) - 8;
-            int v = (((x / (N / 2)) ^ (y / (N / 2))) & 1) ? 235 : 205;
-            if (x % (N / 2) == 0 || y % (N / 2) == 0) v = 170;
-            v += grain;
-            img[y * N + x] = (unsigned char)(v < 0 ? 0 : v > 255 ? 255 : v);
+            int v = (((x / (N / 2)) ^ (y / (N / 2))) & 1) ? 235 : 210;
+            if (x % (N / 2) == 0 || y % (N / 2) == 0) v = 180;
+            img[y * N + x] = (unsigned char)v;
         }
     GLuint t;
     glGenTextures(1, &t);

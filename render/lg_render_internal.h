@@ -169,6 +169,11 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
 int lgr_png_write(const char *path, const unsigned char *px, int w, int h, int stride,
                   bool bgr, bool bottom_up, int level, int filter);
 
+/* ---- aa.c: flip GL's bottom-up rows to top-down, optionally with the cheap
+ * edge-blend antialiasing; luma is w*h bytes of scratch */
+void lgr_flip_aa(const unsigned char *src_bottom_up, unsigned char *dst, int w, int h,
+                 int stride, unsigned char *luma, bool aa);
+
 /* ---- overlay.c: cairo text over the finished frame (cairo ARGB32 layout) */
 void lgr_overlay_draw(unsigned char *bgra, int w, int h, int stride,
                       const lgrScene *s, const lgrFrame *f, const char *camera);

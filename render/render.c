@@ -21,7 +21,8 @@ void lg_render_default_options(lgRenderOptions *o)
     o->arrow_m_per_n = 1.0 / 20000.0;
     o->png_level = 1;
     o->png_filter = PNG_FILTER_NONE;
-    o->samples = 4;
+    o->samples = 0;
+    o->edge_aa = true;
     o->overlay = true;
     o->t_start_s = 0;
     o->t_end_s = -1;
@@ -55,6 +56,7 @@ static void *worker(void *arg)
     Pool *p = arg;
     size_t stride = (size_t)p->w * 4;
     unsigned char *img = malloc(stride * (size_t)p->h);
+    unsigned char *luma = malloc((size_t)p->w * (size_t)p->h);
     for (;;) {
         pthread_mutex_lock(&p->mu);
         while (p->count == 0 && !p->quit)
@@ -69,9 +71,9 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&p->mu);
 
         int rc = -1;
-        if (img) {
-            for (int y = 0; y < p->h; y++)   /* GL is bottom-up; cairo and PNG want top-down */
-                memcpy(img + (size_t)y * stride, s->px + (size_t)(p->h - 1 - y) * stride, stride);
+        if (img && luma) {
+            /* GL is bottom-up; cairo and PNG want top-down */
+            lgr_flip_aa(s->px, img, p->w, p->h, (int)stride, luma, p->opt->edge_aa);
             if (p->opt->overlay)
                 lgr_overlay_draw(img, p->w, p->h, (int)stride, p->scene, &s->frame, s->camera);
             rc = lgr_png_write(s->path, img, p->w, p->h, (int)stride, true, false,
@@ -87,6 +89,7 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&p->mu);
     }
     free(img);
+    free(luma);
     return NULL;
 }
 

@@ -478,6 +478,12 @@ static const lgKey lg_actuator_keys[] = {
 };
 static const lgSchema lg_actuator_schema = SCHEMA(lg_actuator_keys, lg_check_actuator);
 
+static const lgKey lg_deployed_stop_keys[] = {
+    NUM("stiffness_nmprad", "N m/rad", OPT, 1.0e7, GT(0), deployed_stop_stiffness_nmprad),
+    NUM("damping_nmsprad", "N m s/rad", OPT, 2.0e5, GE(0), deployed_stop_damping_nmsprad),
+};
+static const lgSchema lg_deployed_stop_schema = SCHEMA(lg_deployed_stop_keys, NULL);
+
 /* Order matters: type before side_stay/actuator, strut before the attach points. */
 static const lgKey lg_gear_keys[] = {
     ENUM("type", lg_gear_types, type),
@@ -487,6 +493,7 @@ static const lgKey lg_gear_keys[] = {
     GROUP_SAME("extension", REQ, lg_extension_schema),
     GROUP_SAME_WHEN("side_stay", lg_side_stay_schema, "type", lg_gear_four_bar),
     GROUP_SAME("actuator", REQ, lg_actuator_schema),
+    GROUP_SAME("deployed_stop", OPT, lg_deployed_stop_schema),
     GROUP("oleo", REQ, lg_oleo_schema, oleo),
     GROUP("wheel", REQ, lg_wheel_schema, wheel),
     GROUP("tyre", REQ, lg_tyre_schema, tyre),
@@ -558,6 +565,8 @@ static const lgSchema lg_surface_schema = SCHEMA(lg_surface_keys, NULL);
 static const lgKey lg_lift_keys[] = {
     NUM("fraction", NULL, OPT, 1.0, CLOSED(0, 1.5), lift_fraction),
     NUM("reference_speed_mps", "m/s", OPT, 0.0, GE(0), lift_reference_speed_mps),
+    NUM("reference_alpha_deg", "deg", OPT, 0.0, OPEN(-90, 90), lift_reference_alpha_deg),
+    NUM("zero_lift_alpha_deg", "deg", OPT, 0.0, OPEN(-90, 90), lift_zero_alpha_deg),
 };
 static const lgSchema lg_lift_schema = SCHEMA(lg_lift_keys, NULL);
 

@@ -37,6 +37,8 @@ void lg_default_gear(lgGearDef *gear)
     gear->type = lg_gear_single_bar;
     gear->knee_toward_strut_hinge = true;
     gear->actuator_attach = lg_attach_strut;
+    gear->deployed_stop_stiffness_nmprad = 1.0e7;
+    gear->deployed_stop_damping_nmsprad = 2.0e5;
     lg_default_oleo(&gear->oleo);
     lg_default_tyre(&gear->tyre);
 }

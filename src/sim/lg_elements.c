@@ -119,12 +119,13 @@ static void airframe_loads_apply(lgElement *e, lgSim *sim)
         double ratio = speed / env->lift_reference_speed_mps;
         lift *= fmin(ratio * ratio, 1.0);
     }
-    /* lift linear in angle of attack: derotation after touchdown unloads the wing */
+    /* lift linear in angle of attack below the reference: derotation after
+     * touchdown unloads the wing */
     double alpha_span = env->lift_reference_alpha_deg - env->lift_zero_alpha_deg;
     if (fabs(alpha_span) > 1e-9) {
         lgVec3 vb = lg_world_to_body_dir(body, v);
         double alpha_deg = atan2(vb.z, fmax(vb.x, 1e-3)) * 180.0 / M_PI;
-        lift *= fmax((alpha_deg - env->lift_zero_alpha_deg) / alpha_span, 0.0);
+        lift *= fmin(fmax((alpha_deg - env->lift_zero_alpha_deg) / alpha_span, 0.0), 1.0); /* never above fraction x W */
     }
     sim->lift_n = lift;
     lgVec3 f = lg_v3_scale(sim->surface_up_w, lift);
