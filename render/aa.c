@@ -35,10 +35,10 @@ void lgr_flip_aa(const unsigned char *src_bottom_up, unsigned char *dst, int w, 
         for (int x = 1; x < w - 1; x++) {
             int m = lc[x], n = lc[x - w], s = lc[x + w], we = lc[x - 1], e = lc[x + 1];
             int mx = m, mn = m;
-            if (n > mx) mx = n; if (n < mn) mn = n;
-            if (s > mx) mx = s; if (s < mn) mn = s;
-            if (we > mx) mx = we; if (we < mn) mn = we;
-            if (e > mx) mx = e; if (e < mn) mn = e;
+            mx = n > mx ? n : mx; mn = n < mn ? n : mn;
+            mx = s > mx ? s : mx; mn = s < mn ? s : mn;
+            mx = we > mx ? we : mx; mn = we < mn ? we : mn;
+            mx = e > mx ? e : mx; mn = e < mn ? e : mn;
             int range = mx - mn;
             if (range < 24 || range * 8 < mx)
                 continue;

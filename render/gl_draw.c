@@ -18,8 +18,7 @@ struct lgrGL {
     OSMesaContext ctx;
     unsigned char *osbuf;
     int w, h, samples;
-    GLuint fbo_ms, rb_ms_color, rb_ms_depth;   /* multisampled target */
-    GLuint fbo_rs, rb_rs_color;                /* resolve target */
+    GLuint fbo_ms, rb_ms_color, rb_ms_depth;   /* multisampled target, resolved into osbuf */
     GLuint ground_tex;
     Vbo *body;                                 /* one per scene body */
     Vbo unit_cyl, cone;                        /* actuators, arrows */
@@ -132,21 +131,12 @@ static int make_fbos(lgrGL *g)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g->rb_ms_color);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, g->rb_ms_depth);
     int ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-    glGenRenderbuffers(1, &g->rb_rs_color);
-    glBindRenderbuffer(GL_RENDERBUFFER, g->rb_rs_color);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, g->w, g->h);
-    glGenFramebuffers(1, &g->fbo_rs);
-    glBindFramebuffer(GL_FRAMEBUFFER, g->fbo_rs);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g->rb_rs_color);
-    ok = ok && glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (!ok) {   /* fall back to no antialiasing rather than failing */
         glDeleteFramebuffers(1, &g->fbo_ms);
-        glDeleteFramebuffers(1, &g->fbo_rs);
         glDeleteRenderbuffers(1, &g->rb_ms_color);
         glDeleteRenderbuffers(1, &g->rb_ms_depth);
-        glDeleteRenderbuffers(1, &g->rb_rs_color);
-        g->fbo_ms = g->fbo_rs = 0;
+        g->fbo_ms = 0;
         g->samples = 1;
     }
     return 0;
@@ -194,10 +184,8 @@ void lgr_gl_destroy(lgrGL *g)
             /* the context owns these, but free them explicitly for tidiness */
             glDeleteTextures(1, &g->ground_tex);
             glDeleteFramebuffers(1, &g->fbo_ms);
-            glDeleteFramebuffers(1, &g->fbo_rs);
             glDeleteRenderbuffers(1, &g->rb_ms_color);
             glDeleteRenderbuffers(1, &g->rb_ms_depth);
-            glDeleteRenderbuffers(1, &g->rb_rs_color);
         }
         OSMesaDestroyContext(g->ctx);
     }
@@ -369,6 +357,7 @@ static void draw_sky(void)
 void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera *cam,
                  const lgRenderOptions *o, unsigned char *bgra_out)
 {
+    OSMesaMakeCurrent(g->ctx, bgra_out, GL_UNSIGNED_BYTE, g->w, g->h);
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo_ms);
     glViewport(0, 0, g->w, g->h);
     glClearColor(sky_horizon[0], sky_horizon[1], sky_horizon[2], 1);
@@ -436,13 +425,16 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
     glDisable(GL_LIGHTING);
     glDisable(GL_FOG);
 
-    if (g->fbo_ms) {   /* resolve the samples */
+    if (g->fbo_ms) {   /* resolve the samples into the OSMesa buffer */
         glBindFramebuffer(GL_READ_FRAMEBUFFER, g->fbo_ms);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, g->fbo_rs);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
         glBlitFramebuffer(0, 0, g->w, g->h, 0, 0, g->w, g->h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, g->fbo_rs);
     }
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    /* OSMesa copies the finished image into the bound user buffer (BGRA,
+     * bottom row first): cheaper than glReadPixels' format conversion */
+    glFinish();
+}
     glReadPixels(0, 0, g->w, g->h, GL_BGRA, GL_UNSIGNED_BYTE, bgra_out);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

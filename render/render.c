@@ -9,6 +9,9 @@
 #include <string.h>
 
 #include "lg_render_internal.h"
+#include <time.h>
+static double nowp(void){struct timespec t;clock_gettime(CLOCK_MONOTONIC,&t);return t.tv_sec+1e-9*t.tv_nsec;}
+static double T_wait, T_draw;
 
 void lg_render_default_options(lgRenderOptions *o)
 {
@@ -221,6 +224,7 @@ int lg_render_run(const char *run_dir, const lgRenderOptions *opt, char *err, si
         }
         for (int k = 0; k < nframes; k++) {
             Slot *s = &pool.slots[next];
+            double tw0 = nowp();
             pthread_mutex_lock(&pool.mu);
             while (s->full)
                 pthread_cond_wait(&pool.cv_free, &pool.mu);
@@ -228,9 +232,11 @@ int lg_render_run(const char *run_dir, const lgRenderOptions *opt, char *err, si
             pthread_mutex_unlock(&pool.mu);
             if (failed)
                 break;
+            double tw1 = nowp(); T_wait += tw1 - tw0;
             lgr_frame_sample(&sc, t0 + k / o.fps, &fr);
             lgr_camera_setup(&sc, &fr, cams[c], o.width_px, o.height_px, o.fov_deg, &cam, NULL, 0);
             lgr_gl_draw(gl, &sc, &fr, &cam, &o, s->px);
+            T_draw += nowp() - tw1;
             copy_frame(&sc, &fr, &s->frame);
             snprintf(s->path, sizeof s->path, "%s/frame_%05d.png", dir, k);
             snprintf(s->camera, sizeof s->camera, "%s", cams[c]);
@@ -261,6 +267,7 @@ int lg_render_run(const char *run_dir, const lgRenderOptions *opt, char *err, si
     pthread_cond_destroy(&pool.cv_full);
     pthread_cond_destroy(&pool.cv_free);
     pthread_mutex_destroy(&pool.mu);
+    fprintf(stderr, "wait %.3f draw %.3f\n", T_wait, T_draw);
     lgr_gl_destroy(gl);
     lgr_frame_free(&fr);
     lgr_scene_free(&sc);

@@ -300,14 +300,21 @@ static int write_summary(const lgSim *sim, const char *path)
         fprintf(f, "null,\n");
     if (sim->def.drop_test.enabled && sim->gear_count == 1) {
         const lgGearResults *r = &sim->gears[0].results;
-        double eff = r->peak_oleo_force_n > 0.0 && r->max_stroke_m > 0.0
-                         ? r->oleo_energy_j / (r->peak_oleo_force_n * r->max_stroke_m)
+        /* shock-absorber efficiency: stroke energy over peak force x stroke */
+        double eff = r->first_stroke_peak_force_n > 0.0 && r->first_stroke_max_m > 0.0
+                         ? r->stroke_energy_j / (r->first_stroke_peak_force_n * r->first_stroke_max_m)
                          : 0.0;
+        /* what the gear must absorb: kinetic energy at the start plus the
+         * work of weight minus lift over the carriage's travel */
+        double v0 = sim->def.initial.sink_rate_mps, m = sim->total_mass_kg;
+        double input = 0.5 * m * v0 * v0 + (1.0 - sim->def.environment.lift_fraction) * m *
+                                               sim->def.environment.gravity_mps2 * r->absorb_travel_m;
         fprintf(f, "  \"drop_test\": {\"gear\": \"%s\", \"carriage_mass_kg\": %.9g, \"sink_speed_mps\": %.9g, "
                    "\"peak_vertical_force_n\": %.9g, \"max_stroke_m\": %.9g, \"energy_absorbed_j\": %.9g, "
-                   "\"tyre_energy_j\": %.9g, \"shock_absorber_efficiency\": %.6g},\n",
-                sim->gears[0].def->name, sim->def.drop_test.carriage_mass_kg, sim->def.initial.sink_rate_mps,
-                r->peak_tyre_normal_n, r->max_stroke_m, r->oleo_energy_j, r->tyre_energy_j, eff);
+                   "\"oleo_energy_j\": %.9g, \"tyre_energy_j\": %.9g, \"input_energy_j\": %.9g, "
+                   "\"shock_absorber_efficiency\": %.6g},\n",
+                sim->gears[0].def->name, sim->def.drop_test.carriage_mass_kg, v0, r->peak_tyre_normal_n,
+                r->max_stroke_m, r->oleo_energy_j + r->tyre_energy_j, r->oleo_energy_j, r->tyre_energy_j, input, eff);
     }
     fprintf(f, "  \"gears\": {");
     for (int i = 0; i < sim->gear_count; i++) {

@@ -67,7 +67,7 @@ lgTyreOutput lg_tyre_forces(const lgTyreDef *tyre, const lgTyreInput *in)
     double fy = mu_n > 0.0 ? -mu_n * tanh(tyre->cornering_per_rad * normal * alpha / mu_n) : 0.0;
     /* Combined slip: braking uses friction first; lateral gets what is left
      * of the friction circle (cornering falls as braking slip rises). */
-    double fy_max = sqrt(fmax(mu_n * mu_n - fx * fx, 0.0));
+    double fy_max = lg_tyre_lateral_limit_n(in->friction, normal, fx);
     if (fabs(fy) > fy_max)
         fy = copysign(fy_max, fy);
     out.longitudinal_n = fx;
@@ -76,4 +76,33 @@ lgTyreOutput lg_tyre_forces(const lgTyreDef *tyre, const lgTyreInput *in)
     out.rolling_moment_nm = -tyre->rolling_resistance * normal * tyre->radius_m *
                             tanh(in->spin_radps * tyre->radius_m / tyre->low_speed_mps);
     return out;
+}
+
+double lg_tyre_lateral_limit_n(double friction, double normal_n, double longitudinal_n)
+{
+    double mu_n = friction * normal_n;
+    return sqrt(fmax(mu_n * mu_n - longitudinal_n * longitudinal_n, 0.0));
+}
+
+double lg_tyre_lateral_step(const lgTyreDef *tyre, double *deflection_m, double normal_n, double forward_speed_mps,
+                            double lateral_speed_mps, double limit_n, double dt_s)
+{
+    double k = tyre->lateral_stiffness_npm;
+    if (normal_n <= 0.0) {
+        *deflection_m = 0.0; /* airborne: the carcass springs back */
+        return 0.0;
+    }
+    double relax_m = tyre->cornering_per_rad * normal_n / k;
+    double rate = fabs(forward_speed_mps) / relax_m; /* 1/s */
+    /* exact solution over dt: y = y0 e + v_y (1 - e) / rate, e = exp(-rate dt) */
+    double x = rate * dt_s;
+    double gain = x > 1e-12 ? -expm1(-x) / rate : dt_s;
+    double y = *deflection_m * exp(-x) + lateral_speed_mps * gain;
+    double y_max = limit_n / k;
+    if (y > y_max)
+        y = y_max;
+    if (y < -y_max)
+        y = -y_max;
+    *deflection_m = y;
+    return -k * y;
 }

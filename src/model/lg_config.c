@@ -442,6 +442,7 @@ static const lgKey lg_tyre_keys[] = {
     NUM("cornering_per_rad", "1/rad", OPT, 8.0, GT(0), cornering_per_rad),
     NUM("rolling_resistance", NULL, OPT, 0.02, GE(0), rolling_resistance),
     NUM("low_speed_mps", "m/s", OPT, 0.5, GT(0), low_speed_mps),
+    NUM("lateral_stiffness_npm", "N/m", OPT, 5.0e5, GT(0), lateral_stiffness_npm),
 };
 #undef T
 static const lgSchema lg_tyre_schema = SCHEMA(lg_tyre_keys, NULL);

@@ -29,6 +29,7 @@ void lg_default_tyre(lgTyreDef *tyre)
     tyre->cornering_per_rad = 8.0;
     tyre->rolling_resistance = 0.02;
     tyre->low_speed_mps = 0.5;
+    tyre->lateral_stiffness_npm = 5.0e5;
 }
 
 void lg_default_gear(lgGearDef *gear)

@@ -61,6 +61,7 @@ typedef struct lgTyreDef {
     double cornering_per_rad;        /* lateral force slope per unit normal load, 1/rad */
     double rolling_resistance;       /* rolling-resistance coefficient (force / normal load) */
     double low_speed_mps;            /* below this ground speed slip uses this speed in the denominator */
+    double lateral_stiffness_npm;    /* carcass lateral stiffness: relaxation length = cornering N / this */
 } lgTyreDef;
 
 typedef struct lgWheelDef {

@@ -48,8 +48,10 @@ static void tyre_apply(lgElement *e, lgSim *sim)
     now->tyre_normal_n = now->tyre_longitudinal_n = now->tyre_lateral_n = 0.0;
     now->slip_ratio = now->slip_angle_deg = 0.0;
     now->tyre_force_world_n[0] = now->tyre_force_world_n[1] = now->tyre_force_world_n[2] = 0.0;
-    if (now->tyre_deflection_m <= 0.0)
+    if (now->tyre_deflection_m <= 0.0) {
+        gear->tyre_lateral_deflection_m = 0.0;
         return;
+    }
 
     lgVec3 contact = lg_v3_add(centre, lg_v3_scale(radial, radial_distance));
     lgVec3 heading = lg_v3_unit(lg_v3_cross(up, axle));
@@ -69,8 +71,11 @@ static void tyre_apply(lgElement *e, lgSim *sim)
     double arm = radial_distance;
     double k = out.dlong_dspin_nspr > 0.0 ? out.dlong_dspin_nspr : 0.0;
     double fx = out.longitudinal_n / (1.0 + k * arm * sim->def.dt_s / gear->def->wheel.spin_inertia_kgm2);
+    double fy = lg_tyre_lateral_step(tyre, &gear->tyre_lateral_deflection_m, out.normal_n, in.forward_speed_mps,
+                                     in.lateral_speed_mps, lg_tyre_lateral_limit_n(in.friction, out.normal_n, fx),
+                                     sim->def.dt_s);
     lgVec3 force = lg_v3_add(lg_v3_scale(up, out.normal_n),
-                             lg_v3_add(lg_v3_scale(heading, fx), lg_v3_scale(right, out.lateral_n)));
+                             lg_v3_add(lg_v3_scale(heading, fx), lg_v3_scale(right, fy)));
     add_force_at(gear->wheel, force, contact);
     /* rolling resistance: a moment on the wheel about its axle, reacted by the axle */
     lgVec3 moment = lg_v3_scale(axle, -out.rolling_moment_nm); /* + spin is about -axle */
@@ -79,7 +84,7 @@ static void tyre_apply(lgElement *e, lgSim *sim)
 
     now->tyre_normal_n = out.normal_n;
     now->tyre_longitudinal_n = fx;
-    now->tyre_lateral_n = out.lateral_n;
+    now->tyre_lateral_n = fy;
     now->slip_ratio = out.slip_ratio;
     now->slip_angle_deg = out.slip_angle_rad * 180.0 / M_PI;
     now->contact_world_m[0] = contact.x, now->contact_world_m[1] = contact.y, now->contact_world_m[2] = contact.z;

@@ -76,6 +76,7 @@ static void update_max(double *peak, double value)
 void lg_results_update(lgSim *sim)
 {
     double dt = sim->def.dt_s;
+    double airframe_sink_mps = -lg_v3_dot(lg_v3_ode(dBodyGetLinearVel(sim->airframe)), sim->surface_up_w);
     for (int i = 0; i < sim->gear_count; i++) {
         lgGear *gear = &sim->gears[i];
         lgGearSensors *now = &gear->now;
@@ -99,11 +100,28 @@ void lg_results_update(lgSim *sim)
         update_max(&res->peak_tyre_lateral_n, now->tyre_lateral_n);
         update_max(&res->peak_actuator_force_n, now->actuator_force_n);
         update_max(&res->peak_oleo_force_n, now->oleo_force_n);
-        /* energy absorbed while compressing: the integral of F ds for s' > 0 */
-        if (now->stroke_rate_mps > 0.0)
-            res->oleo_energy_j += now->oleo_force_n * now->stroke_rate_mps * dt;
-        if (now->tyre_normal_n > 0.0 && now->sink_speed_mps > 0.0)
-            res->tyre_energy_j += now->tyre_normal_n * now->sink_speed_mps * dt;
+        if (now->tyre_deflection_m > res->max_tyre_deflection_m)
+            res->max_tyre_deflection_m = now->tyre_deflection_m;
+        if (res->touched && !res->absorb_done) {
+            if (airframe_sink_mps <= 0.0) {
+                res->absorb_done = true;
+            } else {
+                res->oleo_energy_j += now->oleo_force_n * now->stroke_rate_mps * dt;
+                res->tyre_energy_j += now->tyre_normal_n * now->sink_speed_mps * dt;
+                res->absorb_travel_m += airframe_sink_mps * dt;
+            }
+        }
+        if (res->touched && !res->first_stroke_done) {
+            if (now->stroke_rate_mps < 0.0 && now->stroke_m > 0.01) {
+                res->first_stroke_done = true;
+            } else {
+                res->stroke_energy_j += now->oleo_force_n * now->stroke_rate_mps * dt;
+                if (now->stroke_m > res->first_stroke_max_m)
+                    res->first_stroke_max_m = now->stroke_m;
+                if (now->oleo_force_n > res->first_stroke_peak_force_n)
+                    res->first_stroke_peak_force_n = now->oleo_force_n;
+            }
+        }
         if (!res->collapsed && now->strut_angle_deg > sim->def.model.collapse_angle_deg) {
             res->collapsed = true;
             res->collapse_s = sim->t_s;

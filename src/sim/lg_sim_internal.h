@@ -55,8 +55,14 @@ typedef struct lgGearResults {
     double peak_tyre_normal_n, peak_tyre_longitudinal_n, peak_tyre_lateral_n;
     double peak_actuator_force_n;
     double peak_oleo_force_n;
-    double oleo_energy_j;      /* work done on the oleo while compressing */
-    double tyre_energy_j;      /* work done on the tyre while compressing */
+    double max_tyre_deflection_m;
+    /* energy absorbed from touchdown until the airframe (drop-test carriage)
+     * stops descending: the integrals of F ds for the oleo and the tyre */
+    bool absorb_done;
+    double oleo_energy_j, tyre_energy_j, absorb_travel_m;
+    /* the oleo's first compression stroke, for the shock-absorber efficiency */
+    bool first_stroke_done;
+    double stroke_energy_j, first_stroke_max_m, first_stroke_peak_force_n;
     bool collapsed;
     double collapse_s;
 } lgGearResults;
@@ -72,6 +78,7 @@ typedef struct lgGear {
     dBodyID actuator_body;            /* linkage body carrying the other end */
     lgVec3 actuator_local;            /* that end in the linkage body's frame */
     double knee_offset_deg;           /* side stay off dead centre at build */
+    double tyre_lateral_deflection_m; /* relaxation state of the tyre's lateral force */
     double unsprung_mass_kg;
     lgGearSensors now;
     lgGearResults results;
