@@ -18,8 +18,7 @@ struct lgrGL {
     OSMesaContext ctx;
     unsigned char *osbuf;
     int w, h, samples;
-    GLuint fbo_ms, rb_ms_color, rb_ms_depth;   /* multisampled target, resolved into osbuf */
-    GLuint ground_tex;
+    GLuint fbo_ms, rb_ms_color, rb_ms_depth;   /* multisampled target, resolved into the OSMesa buffer */
     Vbo *body;                                 /* one per scene body */
     Vbo unit_cyl, cone;                        /* actuators, arrows */
 };
@@ -60,9 +59,9 @@ static Vbo body_mesh(const lgrScene *s, const lgrBody *b)
     case lgr_shape_airframe:
         lgr_mesh_airframe(&m, s->af_length_m, s->af_span_m, s->af_height_m, s->af_nose_x_m);
         return upload(&m);   /* already in body axes */
-    case lgr_shape_cylinder: lgr_mesh_cylinder(&m, b->radius_m, b->length_m, 20, rgb); break;
+    case lgr_shape_cylinder: lgr_mesh_cylinder(&m, b->radius_m, b->length_m, 16, rgb); break;
     case lgr_shape_box: lgr_mesh_box(&m, b->size_m, rgb); break;
-    case lgr_shape_wheel: lgr_mesh_wheel(&m, b->radius_m, b->width_m, 40); break;
+    case lgr_shape_wheel: lgr_mesh_wheel(&m, b->radius_m, b->width_m, 30); break;
     case lgr_shape_sphere: lgr_mesh_sphere(&m, b->radius_m, 16, rgb); return upload(&m);
     case lgr_shape_none: return (Vbo){ 0, 0 };
     }
@@ -80,34 +79,6 @@ static void make_cone(lgrMesh *m, const float rgb[3])
         lgr_mesh_tri(m, b0, b1, tip, rgb);
         lgr_mesh_tri(m, c, b1, b0, rgb);
     }
-}
-
-static GLuint ground_texture(void)
-{
-    /* 4 m x 4 m repeat: 2 m checker of two asphalt shades and a faint joint
-     * line; flat shades on purpose (grain would cost PNG time for nothing).
-     * Modulated by the vertex colour. */
-    enum { N = 64 };
-    static unsigned char img[N * N];
-    for (int y = 0; y < N; y++)
-        for (int x = 0; x < N; x++) {
-            int v = (((x / (N / 2)) ^ (y / (N / 2))) & 1) ? 235 : 210;
-            if (x % (N / 2) == 0 || y % (N / 2) == 0) v = 180;
-            img[y * N + x] = (unsigned char)v;
-        }
-    GLuint t;
-    glGenTextures(1, &t);
-    glBindTexture(GL_TEXTURE_2D, t);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE, N, N, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE, img);
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    return t;
 }
 
 static int make_fbos(lgrGL *g)
@@ -171,7 +142,6 @@ lgrGL *lgr_gl_create(const lgrScene *s, int width, int height, int samples,
     g->unit_cyl = upload(&m);
     make_cone(&m, arrow_col);
     g->cone = upload(&m);
-    g->ground_tex = ground_texture();
     return g;
 }
 
@@ -182,7 +152,6 @@ void lgr_gl_destroy(lgrGL *g)
     if (g->ctx) {
         if (g->osbuf && g->body && OSMesaMakeCurrent(g->ctx, g->osbuf, GL_UNSIGNED_BYTE, g->w, g->h)) {
             /* the context owns these, but free them explicitly for tidiness */
-            glDeleteTextures(1, &g->ground_tex);
             glDeleteFramebuffers(1, &g->fbo_ms);
             glDeleteRenderbuffers(1, &g->rb_ms_color);
             glDeleteRenderbuffers(1, &g->rb_ms_depth);
@@ -290,46 +259,67 @@ static void draw_arrows(const lgrGL *g, const lgrScene *s, const lgrFrame *f, do
 
 static void quad_xy(double x0, double y0, double x1, double y1, double z)
 {
-    glTexCoord2d(x0 / 4, y0 / 4); glVertex3d(x0, y0, z);
-    glTexCoord2d(x1 / 4, y0 / 4); glVertex3d(x1, y0, z);
-    glTexCoord2d(x1 / 4, y1 / 4); glVertex3d(x1, y1, z);
-    glTexCoord2d(x0 / 4, y1 / 4); glVertex3d(x0, y1, z);
+    glVertex3d(x0, y0, z);
+    glVertex3d(x1, y0, z);
+    glVertex3d(x1, y1, z);
+    glVertex3d(x0, y1, z);
+}
+
+typedef struct SurfaceColours { float off[3], on[3], mark[3]; double half_width; } SurfaceColours;
+
+static SurfaceColours surface_colours(const lgrScene *s)
+{
+    bool deck = strcmp(s->surface_kind, "deck") == 0 || strcmp(s->surface_kind, "ship") == 0;
+    if (deck)   /* ship deck: steel, yellow lines, sea around a 30 m deck */
+        return (SurfaceColours){ { 0.10f, 0.22f, 0.35f }, { 0.46f, 0.48f, 0.50f }, { 0.95f, 0.80f, 0.15f }, 15.0 };
+    return (SurfaceColours){ { 0.36f, 0.52f, 0.27f }, { 0.40f, 0.40f, 0.42f }, { 0.93f, 0.93f, 0.90f }, 22.5 };
+}
+
+/* One ground rectangle; within the runway/deck band the 2 m checker tiles
+ * near the camera target make motion read, fading out with distance. */
+static void ground_rect(double x0, double y0, double x1, double y1, double z, const float rgb[3])
+{
+    glColor3fv(rgb);
+    quad_xy(x0, y0, x1, y1, z);
 }
 
 /* Surface plane z = height_m around the camera target; drawn without depth
- * (nothing is under it) so markings and shadows need no polygon offset. */
-static void draw_ground(const lgrGL *g, const lgrScene *s, const lgrCamera *cam)
+ * (nothing is under it) so markings and shadows need no polygon offset.
+ * Untextured on purpose: texturing the whole plane costs llvmpipe ~3 ms. */
+static void draw_ground(const lgrScene *s, const lgrCamera *cam)
 {
-    double z = s->surface_height_m, R = 1500;
-    double cx = floor(cam->target[0] / 4) * 4, cy = floor(cam->target[1] / 4) * 4;
-    bool deck = strcmp(s->surface_kind, "deck") == 0 || strcmp(s->surface_kind, "ship") == 0;
-    double half = deck ? 15.0 : 22.5;   /* runway 45 m wide, deck 30 m */
-    glEnable(GL_TEXTURE_2D);
-    glBindTexture(GL_TEXTURE_2D, g->ground_tex);
-    /* fixed-function fog is per vertex: tessellate so the haze grades smoothly */
+    SurfaceColours sc = surface_colours(s);
+    double z = s->surface_height_m, R = 1400, half = sc.half_width;
+    double cx = floor(cam->target[0] / 100) * 100, cy = floor(cam->target[1] / 100) * 100;
+    /* fixed-function fog is per vertex: 100 m cells so the haze grades smoothly */
     glBegin(GL_QUADS);
-    double cell = 60;
+    double cell = 100;
     for (double x = cx - R; x < cx + R; x += cell)
         for (double y = cy - R; y < cy + R; y += cell) {
             double ya = y, yb = y + cell;
             if (yb <= -half || ya >= half) {   /* wholly off the runway */
-                if (deck) glColor3f(0.10f, 0.22f, 0.35f); else glColor3f(0.36f, 0.52f, 0.27f);   /* sea / grass */
-                quad_xy(x, ya, x + cell, yb, z);
+                ground_rect(x, ya, x + cell, yb, z, sc.off);
                 continue;
             }
-            /* a cell crossing the runway: split into off / on / off strips */
             double ra = fmax(ya, -half), rb = fmin(yb, half);
-            if (deck) glColor3f(0.10f, 0.22f, 0.35f); else glColor3f(0.36f, 0.52f, 0.27f);
-            if (ya < ra) quad_xy(x, ya, x + cell, ra, z);
-            if (rb < yb) quad_xy(x, rb, x + cell, yb, z);
-            if (deck) glColor3f(0.46f, 0.48f, 0.50f); else glColor3f(0.40f, 0.40f, 0.42f);
-            quad_xy(x, ra, x + cell, rb, z);
+            if (ya < ra) ground_rect(x, ya, x + cell, ra, z, sc.off);
+            if (rb < yb) ground_rect(x, rb, x + cell, yb, z, sc.off);
+            ground_rect(x, ra, x + cell, rb, z, sc.on);
         }
-    glEnd();
-    glDisable(GL_TEXTURE_2D);
+    /* checker tiles over the band, +-30 m around the target */
+    double tx = floor(cam->target[0] / 2) * 2, T = 30;
+    for (double x = tx - T; x < tx + T; x += 2)
+        for (double y = -half; y < half; y += 2) {
+            int odd = ((int)floor(x / 2) + (int)floor(y / 2)) & 1;
+            if (!odd)
+                continue;
+            double fade = 1.0 - fabs(x + 1 - cam->target[0]) / T;   /* 1 at the target, 0 at the edge */
+            float k = (float)(1.0 + 0.12 * fade);
+            float c[3] = { sc.on[0] * k, sc.on[1] * k, sc.on[2] * k };
+            ground_rect(x, y, x + 2, fmin(y + 2, half), z, c);
+        }
     /* markings: edge lines, dashed centreline, transverse ticks every 10 m */
-    glBegin(GL_QUADS);
-    if (deck) glColor3f(0.95f, 0.80f, 0.15f); else glColor3f(0.93f, 0.93f, 0.90f);
+    glColor3fv(sc.mark);
     double x0 = floor((cx - R) / 50) * 50, x1 = cx + R;
     for (double x = x0; x < x1; x += 50) {
         quad_xy(x, -half + 0.5, x + 50, -half + 1.4, z);
@@ -344,20 +334,31 @@ static void draw_ground(const lgrGL *g, const lgrScene *s, const lgrCamera *cam)
     glEnd();
 }
 
-static void draw_sky(void)
+/* Sky gradient above the horizon only (a full-screen quad costs ~3 ms). */
+static void draw_sky(const lgrCamera *cam)
 {
+    double m[16], c[4], d[3] = { cam->target[0] - cam->eye[0], cam->target[1] - cam->eye[1], 0 };
+    double n = sqrt(d[0] * d[0] + d[1] * d[1]);
+    double horizon = -1;   /* NDC y of the horizon, conservative */
+    if (n > 1e-9) {
+        double p[3] = { cam->eye[0] + d[0] / n * 1000, cam->eye[1] + d[1] / n * 1000, cam->eye[2] };
+        lgr_mat_mul(m, cam->proj, cam->view);
+        for (int r = 0; r < 4; r++)
+            c[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * p[2] + m[12 + r];
+        if (c[3] > 0)
+            horizon = fmax(-1.0, fmin(1.0, c[1] / c[3] - 0.3));   /* margin below: the fog haze */
+    }
     glMatrixMode(GL_PROJECTION); glLoadIdentity();
     glMatrixMode(GL_MODELVIEW); glLoadIdentity();
     glBegin(GL_QUADS);
-    glColor3fv(sky_horizon); glVertex2f(-1, -1); glVertex2f(1, -1);
-    glColor3fv(sky_top); glVertex2f(1, 1); glVertex2f(-1, 1);
+    glColor3fv(sky_horizon); glVertex2d(-1, horizon); glVertex2d(1, horizon);
+    glColor3fv(sky_top); glVertex2d(1, 1); glVertex2d(-1, 1);
     glEnd();
 }
 
 void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera *cam,
                  const lgRenderOptions *o, unsigned char *bgra_out)
 {
-    OSMesaMakeCurrent(g->ctx, bgra_out, GL_UNSIGNED_BYTE, g->w, g->h);
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo_ms);
     glViewport(0, 0, g->w, g->h);
     glClearColor(sky_horizon[0], sky_horizon[1], sky_horizon[2], 1);
@@ -366,7 +367,7 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);
     glDisable(GL_LIGHTING);
-    draw_sky();
+    draw_sky(cam);
 
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixd(cam->proj);
@@ -378,7 +379,7 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
     glFogf(GL_FOG_START, 150.0f);
     glFogf(GL_FOG_END, 1400.0f);
     glFogfv(GL_FOG_COLOR, (const float[4]){ sky_horizon[0], sky_horizon[1], sky_horizon[2], 1 });
-    draw_ground(g, s, cam);
+    draw_ground(s, cam);
 
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
@@ -431,10 +432,6 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
         glBlitFramebuffer(0, 0, g->w, g->h, 0, 0, g->w, g->h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    /* OSMesa copies the finished image into the bound user buffer (BGRA,
-     * bottom row first): cheaper than glReadPixels' format conversion */
-    glFinish();
-}
-    glReadPixels(0, 0, g->w, g->h, GL_BGRA, GL_UNSIGNED_BYTE, bgra_out);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, g->w, g->h, GL_BGRA, GL_UNSIGNED_BYTE, bgra_out);   /* native format: ~1 ms */
 }

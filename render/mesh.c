@@ -164,7 +164,7 @@ void lgr_mesh_wheel(lgrMesh *m, double r, double width, int seg)
     static const float tyre[3] = { 0.13f, 0.13f, 0.14f }, mark[3] = { 0.95f, 0.95f, 0.9f };
     static const float hub[3] = { 0.78f, 0.78f, 0.80f }, spoke[3] = { 0.75f, 0.12f, 0.10f };
     double rim = 0.6 * r, rc = 0.5 * (r + rim), hr = 0.5 * (r - rim), hw = 0.5 * width;
-    int np = 16;
+    int np = 10;
     Grid g = { np + 1, seg, calloc((size_t)(np + 1) * (size_t)seg * 3, sizeof(double)),
                calloc((size_t)(np + 1) * (size_t)seg * 3, sizeof(float)) };
     double *ctr = calloc((size_t)(np + 1) * 3, sizeof(double));
@@ -230,7 +230,7 @@ void lgr_mesh_airframe(lgrMesh *m, double length, double span, double height, do
     static const float white[3] = { 0.90f, 0.90f, 0.88f }, tiles[3] = { 0.16f, 0.16f, 0.17f };
     static const float window[3] = { 0.15f, 0.22f, 0.32f }, base[3] = { 0.30f, 0.30f, 0.32f };
     double W = 0.5 * span * 0.8, Hb = 0.62 * height, zbot = 0.4 * Hb;
-    int ns = 48, nj = 48;
+    int ns = 36, nj = 36;
     Grid g = { ns + 1, nj, calloc((size_t)(ns + 1) * (size_t)nj * 3, sizeof(double)),
                calloc((size_t)(ns + 1) * (size_t)nj * 3, sizeof(float)) };
     double *ctr = calloc((size_t)(ns + 1) * 3, sizeof(double));

@@ -58,6 +58,24 @@ typedef struct lgGearState {
 int lg_sim_gear_count(const lgSim *sim);
 void lg_sim_gear_state(const lgSim *sim, int gear_index, lgGearState *out);
 
+/* Per-gear figures of the run so far (those of summary.json). */
+typedef struct lgGearSummary {
+    const char *name;
+    bool touched;
+    double touchdown_s, touchdown_sink_mps;
+    double max_stroke_m, max_strut_angle_deg, max_tyre_deflection_m;
+    double peak_bearing_force_n, bearing_preload_n; /* preload: just before touchdown */
+    double peak_tyre_normal_n, peak_tyre_longitudinal_n, peak_tyre_lateral_n;
+    double peak_actuator_force_n, peak_oleo_force_n;
+    double oleo_energy_j, tyre_energy_j, input_energy_j; /* drop-test energy balance */
+    double shock_absorber_efficiency;
+    bool collapsed;
+} lgGearSummary;
+
+void lg_sim_gear_summary(const lgSim *sim, int gear_index, lgGearSummary *out);
+/* "duration", "belly_strike" or "stopped" */
+const char *lg_sim_end_reason(const lgSim *sim);
+
 /* Run the whole scenario, writing DIR/timeseries.csv, DIR/summary.json,
  * DIR/states.csv and DIR/scene.json. A NULL out_dir means out/<scenario>/.
  * Returns LG_OK, LG_BAD_INPUT (cannot write) or LG_OUT_OF_RANGE; on

@@ -299,22 +299,15 @@ static int write_summary(const lgSim *sim, const char *path)
     else
         fprintf(f, "null,\n");
     if (sim->def.drop_test.enabled && sim->gear_count == 1) {
-        const lgGearResults *r = &sim->gears[0].results;
-        /* shock-absorber efficiency: stroke energy over peak force x stroke */
-        double eff = r->first_stroke_peak_force_n > 0.0 && r->first_stroke_max_m > 0.0
-                         ? r->stroke_energy_j / (r->first_stroke_peak_force_n * r->first_stroke_max_m)
-                         : 0.0;
-        /* what the gear must absorb: kinetic energy at the start plus the
-         * work of weight minus lift over the carriage's travel */
-        double v0 = sim->def.initial.sink_rate_mps, m = sim->total_mass_kg;
-        double input = 0.5 * m * v0 * v0 + (1.0 - sim->def.environment.lift_fraction) * m *
-                                               sim->def.environment.gravity_mps2 * r->absorb_travel_m;
+        lgGearSummary g;
+        lg_sim_gear_summary(sim, 0, &g);
         fprintf(f, "  \"drop_test\": {\"gear\": \"%s\", \"carriage_mass_kg\": %.9g, \"sink_speed_mps\": %.9g, "
                    "\"peak_vertical_force_n\": %.9g, \"max_stroke_m\": %.9g, \"energy_absorbed_j\": %.9g, "
                    "\"oleo_energy_j\": %.9g, \"tyre_energy_j\": %.9g, \"input_energy_j\": %.9g, "
                    "\"shock_absorber_efficiency\": %.6g},\n",
-                sim->gears[0].def->name, sim->def.drop_test.carriage_mass_kg, v0, r->peak_tyre_normal_n,
-                r->max_stroke_m, r->oleo_energy_j + r->tyre_energy_j, r->oleo_energy_j, r->tyre_energy_j, input, eff);
+                g.name, sim->def.drop_test.carriage_mass_kg, sim->def.initial.sink_rate_mps, g.peak_tyre_normal_n,
+                g.max_stroke_m, g.oleo_energy_j + g.tyre_energy_j, g.oleo_energy_j, g.tyre_energy_j, g.input_energy_j,
+                g.shock_absorber_efficiency);
     }
     fprintf(f, "  \"gears\": {");
     for (int i = 0; i < sim->gear_count; i++) {
@@ -327,10 +320,12 @@ static int write_summary(const lgSim *sim, const char *path)
         fprintf(f, ", \"max_stroke_m\": %.9g, \"max_strut_angle_deg\": %.9g, \"peak_bearing_force_n\": %.9g, "
                    "\"peak_tyre_normal_n\": %.9g, \"peak_tyre_longitudinal_n\": %.9g, \"peak_tyre_lateral_n\": %.9g, "
                    "\"peak_actuator_force_n\": %.9g, \"peak_oleo_force_n\": %.9g, \"oleo_energy_j\": %.9g, "
-                   "\"knee_offset_deg\": %.6g, \"collapsed\": %s, \"collapse_s\": ",
+                   "\"bearing_preload_n\": %.9g, \"max_tyre_deflection_m\": %.9g, \"knee_offset_deg\": %.6g, "
+                   "\"collapsed\": %s, \"collapse_s\": ",
                 r->max_stroke_m, r->max_strut_angle_deg, r->peak_bearing_force_n, r->peak_tyre_normal_n,
                 r->peak_tyre_longitudinal_n, r->peak_tyre_lateral_n, r->peak_actuator_force_n, r->peak_oleo_force_n,
-                r->oleo_energy_j, g->knee_offset_deg, r->collapsed ? "true" : "false");
+                r->oleo_energy_j, r->bearing_preload_n, r->max_tyre_deflection_m, g->knee_offset_deg,
+                r->collapsed ? "true" : "false");
         json_number_or_null(f, r->collapsed, r->collapse_s);
         fprintf(f, "}");
     }

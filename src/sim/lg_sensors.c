@@ -85,6 +85,8 @@ void lg_results_update(lgSim *sim)
         lgVec3 fb = lg_world_to_body_dir(sim->airframe, lg_v3_ode(f));
         now->bearing_body_n[0] = fb.x, now->bearing_body_n[1] = fb.y, now->bearing_body_n[2] = fb.z;
         now->bearing_force_n = lg_v3_len(fb);
+        if (!res->touched)
+            res->bearing_preload_n = now->bearing_force_n;
         if (now->tyre_normal_n > 0.0 && !res->touched) {
             res->touched = true;
             res->touchdown_s = sim->t_s;

@@ -94,6 +94,9 @@ lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set
     const char *element = "";
     double h_max = largest_stable_step(sim, &element);
     if (sim->def.dt_s > h_max) {
+        /* quote the limit rounded down to 3 digits, so the quoted value runs */
+        double unit = pow(10.0, floor(log10(h_max)) - 2.0);
+        h_max = floor(h_max / unit) * unit;
         snprintf(err->message, sizeof err->message,
                  "%s:%d: dt_s = %g s is too large for gears.%s (tyre and oleo on the %.0f kg unsprung mass): "
                  "the largest stable step is %.3g s",
@@ -220,6 +223,44 @@ void lg_sim_gear_state(const lgSim *sim, int i, lgGearState *out)
         .collapsed = g->results.collapsed,
     };
 }
+
+void lg_sim_gear_summary(const lgSim *sim, int i, lgGearSummary *out)
+{
+    const lgGear *g = &sim->gears[i];
+    const lgGearResults *r = &g->results;
+    /* what a gear must absorb: kinetic energy at the start plus the work of
+     * weight minus lift over the airframe's travel until it stops descending */
+    double v0 = sim->def.initial.sink_rate_mps, m = sim->total_mass_kg;
+    double input = 0.5 * m * v0 * v0 +
+                   (1.0 - sim->def.environment.lift_fraction) * m * sim->def.environment.gravity_mps2 * r->absorb_travel_m;
+    /* shock-absorber efficiency: first-stroke energy over peak force x stroke */
+    double eff = r->first_stroke_peak_force_n > 0.0 && r->first_stroke_max_m > 0.0
+                     ? r->stroke_energy_j / (r->first_stroke_peak_force_n * r->first_stroke_max_m)
+                     : 0.0;
+    *out = (lgGearSummary){
+        .name = g->def->name,
+        .touched = r->touched,
+        .touchdown_s = r->touchdown_s,
+        .touchdown_sink_mps = r->touchdown_sink_mps,
+        .max_stroke_m = r->max_stroke_m,
+        .max_strut_angle_deg = r->max_strut_angle_deg,
+        .max_tyre_deflection_m = r->max_tyre_deflection_m,
+        .peak_bearing_force_n = r->peak_bearing_force_n,
+        .bearing_preload_n = r->bearing_preload_n,
+        .peak_tyre_normal_n = r->peak_tyre_normal_n,
+        .peak_tyre_longitudinal_n = r->peak_tyre_longitudinal_n,
+        .peak_tyre_lateral_n = r->peak_tyre_lateral_n,
+        .peak_actuator_force_n = r->peak_actuator_force_n,
+        .peak_oleo_force_n = r->peak_oleo_force_n,
+        .oleo_energy_j = r->oleo_energy_j,
+        .tyre_energy_j = r->tyre_energy_j,
+        .input_energy_j = input,
+        .shock_absorber_efficiency = eff,
+        .collapsed = r->collapsed,
+    };
+}
+
+const char *lg_sim_end_reason(const lgSim *sim) { return sim->end_reason; }
 
 static double wall_clock_s(void)
 {

@@ -56,6 +56,7 @@ typedef struct lgGearResults {
     double peak_actuator_force_n;
     double peak_oleo_force_n;
     double max_tyre_deflection_m;
+    double bearing_preload_n;
     /* energy absorbed from touchdown until the airframe (drop-test carriage)
      * stops descending: the integrals of F ds for the oleo and the tyre */
     bool absorb_done;
