@@ -21,18 +21,18 @@ typedef struct lgRenderOptions {
     int png_level;             /* zlib level 0..9, default 1 (fast) */
     int png_filter;            /* libpng filter mask (PNG_FILTER_*), default PNG_FILTER_NONE;
                                   -1 = libpng's default choice */
-    bool edge_aa;              /* cheap edge-blend antialiasing on the encoder threads, default true */
+    bool edge_aa;              /* cheap edge-blend antialiasing after the read-back, default true */
     int samples;               /* multisample antialiasing (MSAA) samples, 0/1 = off (default);
                                   4 looks best but llvmpipe then draws ~2.5x slower */
     double fov_deg;            /* override the preset's vertical field of view, 0 = preset */
     bool overlay;              /* draw the text overlay, default true */
     double t_start_s, t_end_s; /* time window; t_end_s < t_start_s = the whole run */
     int max_frames;            /* stop after this many frames per camera, 0 = no limit */
-    int png_threads;           /* PNG encoder worker threads, default 2 */
+    int threads;               /* frames drawn and encoded in parallel, default 2 */
     const char *out_dir;       /* where frames/ goes, NULL = run_dir */
 } lgRenderOptions;
 
-/* 1280x720, 30 fps, edge AA (no MSAA), PNG level 1 filter NONE, 2 encoder threads. */
+/* 1280x720, 30 fps, edge AA (no MSAA), PNG level 1 filter NONE, 2 threads. */
 void lg_render_default_options(lgRenderOptions *o);
 
 /* Writes OUT/frames/<camera>/frame_00000.png ... for every requested camera

@@ -1,6 +1,12 @@
-/* render.c - lg_render_run: sample states.csv at the requested fps, draw
- * each frame with OSMesa on this thread and hand it to PNG encoder threads
- * (overlay + flip + deflate), so drawing and encoding overlap. */
+/* render.c - lg_render_run: sample states.csv at the requested fps and write
+ * one PNG per frame and camera.
+ *
+ * Parallelism: `threads` lanes, each with its own OSMesa context, each doing
+ * whole frames (draw, read back, flip + edge AA, overlay, PNG) for frames
+ * lane, lane + n, ... This beats a draw thread feeding encoder threads on a
+ * 2-core machine: llvmpipe's draw is the serial part of a frame, and lanes
+ * keep both cores busy with no hand-off. Each frame depends only on its
+ * time, so the output is identical whatever the thread count. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <png.h>
@@ -9,9 +15,6 @@
 #include <string.h>
 
 #include "lg_render_internal.h"
-#include <time.h>
-static double nowp(void){struct timespec t;clock_gettime(CLOCK_MONOTONIC,&t);return t.tv_sec+1e-9*t.tv_nsec;}
-static double T_wait, T_draw;
 
 void lg_render_default_options(lgRenderOptions *o)
 {
@@ -24,83 +27,92 @@ void lg_render_default_options(lgRenderOptions *o)
     o->arrow_m_per_n = 1.0 / 20000.0;
     o->png_level = 1;
     o->png_filter = PNG_FILTER_NONE;
-    o->samples = 0;
     o->edge_aa = true;
+    o->samples = 0;
     o->overlay = true;
     o->t_start_s = 0;
     o->t_end_s = -1;
-    o->png_threads = 2;
+    o->threads = 2;
 }
 
-/* ---- encoder pool: a ring of slots, filled in order, encoded by any worker */
-typedef struct Slot {
-    unsigned char *px;      /* BGRA, bottom row first (as read back) */
-    char path[4096];
-    char camera[LGR_NAME];
-    lgrFrame frame;         /* copy for the overlay */
-    bool full;
-} Slot;
+#define MAX_CAMERAS 16
+#define MAX_THREADS 8
 
-typedef struct Pool {
-    pthread_mutex_t mu;
-    pthread_cond_t cv_full, cv_free;
-    Slot *slots;
-    int nslots, head, tail, count;   /* queue of full slots: [head, head+count) */
-    bool quit;
-    int failed;
-    char fail_path[4096];
+typedef struct Job {
     const lgrScene *scene;
     const lgRenderOptions *opt;
-    int w, h;
-} Pool;
+    char cams[MAX_CAMERAS][LGR_NAME];
+    char dirs[MAX_CAMERAS][3800];
+    int ncam, nframes, nlanes;
+    double t0;
+    pthread_mutex_t mu;
+    int failed;                 /* first error wins */
+    char err[1024];
+} Job;
 
-static void *worker(void *arg)
+typedef struct Lane { Job *job; int index; } Lane;
+
+static void job_fail(Job *j, const char *msg)
 {
-    Pool *p = arg;
-    size_t stride = (size_t)p->w * 4;
-    unsigned char *img = malloc(stride * (size_t)p->h);
-    unsigned char *luma = malloc((size_t)p->w * (size_t)p->h);
-    for (;;) {
-        pthread_mutex_lock(&p->mu);
-        while (p->count == 0 && !p->quit)
-            pthread_cond_wait(&p->cv_full, &p->mu);
-        if (p->count == 0 && p->quit) {
-            pthread_mutex_unlock(&p->mu);
-            break;
-        }
-        Slot *s = &p->slots[p->head];
-        p->head = (p->head + 1) % p->nslots;
-        p->count--;
-        pthread_mutex_unlock(&p->mu);
-
-        int rc = -1;
-        if (img && luma) {
-            /* GL is bottom-up; cairo and PNG want top-down */
-            lgr_flip_aa(s->px, img, p->w, p->h, (int)stride, luma, p->opt->edge_aa);
-            if (p->opt->overlay)
-                lgr_overlay_draw(img, p->w, p->h, (int)stride, p->scene, &s->frame, s->camera);
-            rc = lgr_png_write(s->path, img, p->w, p->h, (int)stride, true, false,
-                               p->opt->png_level, p->opt->png_filter);
-        }
-        pthread_mutex_lock(&p->mu);
-        if (rc != 0 && !p->failed) {
-            p->failed = 1;
-            snprintf(p->fail_path, sizeof p->fail_path, "%s", s->path);
-        }
-        s->full = false;
-        pthread_cond_broadcast(&p->cv_free);
-        pthread_mutex_unlock(&p->mu);
+    pthread_mutex_lock(&j->mu);
+    if (!j->failed) {
+        j->failed = 1;
+        snprintf(j->err, sizeof j->err, "%s", msg);
     }
+    pthread_mutex_unlock(&j->mu);
+}
+
+static int job_failed(Job *j)
+{
+    pthread_mutex_lock(&j->mu);
+    int f = j->failed;
+    pthread_mutex_unlock(&j->mu);
+    return f;
+}
+
+static void *lane_main(void *arg)
+{
+    Lane *ln = arg;
+    Job *j = ln->job;
+    const lgRenderOptions *o = j->opt;
+    int w = o->width_px, h = o->height_px;
+    size_t stride = (size_t)w * 4;
+    char msg[1024];
+    lgrFrame fr;
+    unsigned char *gl_px = malloc(stride * (size_t)h), *img = malloc(stride * (size_t)h);
+    unsigned char *luma = malloc((size_t)w * (size_t)h);
+    int alloc_ok = lgr_frame_alloc(j->scene, &fr) == 0;
+    lgrGL *gl = NULL;
+    if (!gl_px || !img || !luma || !alloc_ok)
+        job_fail(j, "out of memory");
+    else if (!(gl = lgr_gl_create(j->scene, w, h, o->samples, msg, sizeof msg)))
+        job_fail(j, msg);
+    for (int c = 0; gl && c < j->ncam; c++)
+        for (int k = ln->index; k < j->nframes; k += j->nlanes) {
+            if (job_failed(j))
+                goto done;
+            lgrCamera cam;
+            lgr_frame_sample(j->scene, j->t0 + k / o->fps, &fr);
+            lgr_camera_setup(j->scene, &fr, j->cams[c], w, h, o->fov_deg, &cam, NULL, 0);
+            lgr_gl_draw(gl, j->scene, &fr, &cam, o, gl_px);
+            lgr_flip_aa(gl_px, img, w, h, (int)stride, luma, o->edge_aa);   /* GL rows are bottom-up */
+            if (o->overlay)
+                lgr_overlay_draw(img, w, h, (int)stride, j->scene, &fr, j->cams[c]);
+            char path[4096];
+            snprintf(path, sizeof path, "%s/frame_%05d.png", j->dirs[c], k);
+            if (lgr_png_write(path, img, w, h, (int)stride, true, false, o->png_level, o->png_filter)) {
+                snprintf(msg, sizeof msg, "%s: cannot write PNG", path);
+                job_fail(j, msg);
+            }
+        }
+done:
+    lgr_gl_destroy(gl);
+    if (alloc_ok)
+        lgr_frame_free(&fr);
+    free(gl_px);
     free(img);
     free(luma);
     return NULL;
-}
-
-static void copy_frame(const lgrScene *s, const lgrFrame *src, lgrFrame *dst)
-{
-    dst->t_s = src->t_s;
-    memcpy(dst->pose, src->pose, (size_t)s->nbodies * sizeof *dst->pose);
-    memcpy(dst->gear, src->gear, (size_t)s->ngears * sizeof *dst->gear);
 }
 
 /* Split "a,b,c" into up to max names. */
@@ -124,8 +136,6 @@ static int split_cameras(const char *list, char names[][LGR_NAME], int max)
     return n;
 }
 
-#define MAX_CAMERAS 16
-
 int lg_render_run(const char *run_dir, const lgRenderOptions *opt, char *err, size_t errlen)
 {
     lgRenderOptions o;
@@ -134,142 +144,89 @@ int lg_render_run(const char *run_dir, const lgRenderOptions *opt, char *err, si
         lgr_seterr(err, errlen, "bad frame size %dx%d or fps %g", o.width_px, o.height_px, o.fps);
         return -1;
     }
-    if (o.png_threads < 1) o.png_threads = 1;
-    if (o.png_threads > 8) o.png_threads = 8;
+    if (o.threads < 1) o.threads = 1;
+    if (o.threads > MAX_THREADS) o.threads = MAX_THREADS;
 
     lgrScene sc;
     if (lgr_scene_load(run_dir, &sc, err, errlen))
         return -1;
-
-    char cams[MAX_CAMERAS][LGR_NAME];
-    int ncam = 0;
-    if (o.camera && *o.camera)
-        ncam = split_cameras(o.camera, cams, MAX_CAMERAS);
-    else if (sc.ncameras > 0)
-        for (int i = 0; i < sc.ncameras && ncam < MAX_CAMERAS; i++)
-            snprintf(cams[ncam++], LGR_NAME, "%s", sc.cameras[i].name);
-    else
-        ncam = split_cameras("chase,side,front", cams, MAX_CAMERAS);
-
-    const lgCsv *st = sc.states;
-    double t_first = lg_csv_at(st, 0, 0), t_last = lg_csv_at(st, st->nrows - 1, 0);
-    double t0 = fmax(t_first, o.t_start_s), t1 = o.t_end_s >= o.t_start_s ? fmin(t_last, o.t_end_s) : t_last;
-    int nframes = t1 >= t0 ? (int)floor((t1 - t0) * o.fps + 1e-6) + 1 : 0;
-    if (o.max_frames > 0 && nframes > o.max_frames)
-        nframes = o.max_frames;
-
-    /* check all cameras before drawing anything */
-    lgrFrame fr;
-    if (lgr_frame_alloc(&sc, &fr)) {
+    Job *j = calloc(1, sizeof *j);
+    if (!j) {
         lgr_scene_free(&sc);
         lgr_seterr(err, errlen, "out of memory");
         return -1;
     }
-    lgr_frame_sample(&sc, t0, &fr);
-    lgrCamera cam;
-    for (int c = 0; c < ncam; c++)
-        if (lgr_camera_setup(&sc, &fr, cams[c], o.width_px, o.height_px, o.fov_deg, &cam, err, errlen)) {
-            lgr_frame_free(&fr);
-            lgr_scene_free(&sc);
-            return -1;
-        }
+    j->scene = &sc;
+    j->opt = &o;
+    if (o.camera && *o.camera)
+        j->ncam = split_cameras(o.camera, j->cams, MAX_CAMERAS);
+    else if (sc.ncameras > 0)
+        for (int i = 0; i < sc.ncameras && j->ncam < MAX_CAMERAS; i++)
+            snprintf(j->cams[j->ncam++], LGR_NAME, "%s", sc.cameras[i].name);
+    else
+        j->ncam = split_cameras("chase,side,front", j->cams, MAX_CAMERAS);
 
-    lgrGL *gl = lgr_gl_create(&sc, o.width_px, o.height_px, o.samples, err, errlen);
-    if (!gl) {
+    const lgCsv *st = sc.states;
+    double t_first = lg_csv_at(st, 0, 0), t_last = lg_csv_at(st, st->nrows - 1, 0);
+    double t0 = fmax(t_first, o.t_start_s), t1 = o.t_end_s >= o.t_start_s ? fmin(t_last, o.t_end_s) : t_last;
+    j->t0 = t0;
+    j->nframes = t1 >= t0 ? (int)floor((t1 - t0) * o.fps + 1e-6) + 1 : 0;
+    if (o.max_frames > 0 && j->nframes > o.max_frames)
+        j->nframes = o.max_frames;
+    j->nlanes = o.threads < j->nframes ? o.threads : (j->nframes > 0 ? j->nframes : 1);
+
+    /* check every camera and make the directories before drawing anything */
+    int rc = 0;
+    lgrFrame fr;
+    if (lgr_frame_alloc(&sc, &fr)) {
+        lgr_seterr(err, errlen, "out of memory");
+        rc = -1;
+    } else {
+        lgr_frame_sample(&sc, t0, &fr);
+        const char *out = o.out_dir ? o.out_dir : run_dir;
+        for (int c = 0; rc == 0 && c < j->ncam; c++) {
+            lgrCamera cam;
+            if (lgr_camera_setup(&sc, &fr, j->cams[c], o.width_px, o.height_px, o.fov_deg, &cam, err, errlen)) {
+                rc = -1;
+                break;
+            }
+            char camdir[LGR_NAME];
+            snprintf(camdir, sizeof camdir, "%s", j->cams[c]);
+            for (char *q = camdir; *q; q++)
+                if (*q == ':' || *q == '/') *q = '_';
+            snprintf(j->dirs[c], sizeof j->dirs[c], "%.3600s/frames/%s", out, camdir);
+            if (lgr_mkdirs(j->dirs[c])) {
+                lgr_seterr(err, errlen, "%s: cannot create directory", j->dirs[c]);
+                rc = -1;
+            }
+        }
         lgr_frame_free(&fr);
-        lgr_scene_free(&sc);
-        return -1;
     }
 
-    Pool pool;
-    memset(&pool, 0, sizeof pool);
-    pthread_mutex_init(&pool.mu, NULL);
-    pthread_cond_init(&pool.cv_full, NULL);
-    pthread_cond_init(&pool.cv_free, NULL);
-    pool.scene = &sc;
-    pool.opt = &o;
-    pool.w = o.width_px;
-    pool.h = o.height_px;
-    pool.nslots = o.png_threads + 2;   /* workers busy + one queued + one drawing */
-    pool.slots = calloc((size_t)pool.nslots, sizeof *pool.slots);
-    int rc = pool.slots ? 0 : -1;
-    for (int i = 0; rc == 0 && i < pool.nslots; i++) {
-        pool.slots[i].px = malloc((size_t)o.width_px * (size_t)o.height_px * 4);
-        if (!pool.slots[i].px || lgr_frame_alloc(&sc, &pool.slots[i].frame))
-            rc = -1;
-    }
-    pthread_t th[8];
-    int nth = 0;
-    if (rc == 0)
-        for (; nth < o.png_threads; nth++)
-            if (pthread_create(&th[nth], NULL, worker, &pool) != 0)
+    if (rc == 0) {
+        pthread_mutex_init(&j->mu, NULL);
+        Lane lanes[MAX_THREADS];
+        pthread_t th[MAX_THREADS];
+        int started = 0;
+        for (int i = 0; i < j->nlanes - 1; i++) {
+            lanes[i] = (Lane){ j, i };
+            if (pthread_create(&th[i], NULL, lane_main, &lanes[i]) != 0)
                 break;
-    if (rc != 0 || nth == 0) {
-        lgr_seterr(err, errlen, "out of memory or no threads");
-        rc = -1;
-    }
-
-    const char *out = o.out_dir ? o.out_dir : run_dir;
-    int next = 0;   /* ring position of the next slot to fill */
-    for (int c = 0; rc == 0 && c < ncam; c++) {
-        char dir[3800], camdir[LGR_NAME];
-        snprintf(camdir, sizeof camdir, "%s", cams[c]);
-        for (char *q = camdir; *q; q++)
-            if (*q == ':' || *q == '/') *q = '_';
-        snprintf(dir, sizeof dir, "%s/frames/%s", out, camdir);
-        if (lgr_mkdirs(dir)) {
-            lgr_seterr(err, errlen, "%s: cannot create directory", dir);
-            rc = -1;
-            break;
+            started++;
         }
-        for (int k = 0; k < nframes; k++) {
-            Slot *s = &pool.slots[next];
-            double tw0 = nowp();
-            pthread_mutex_lock(&pool.mu);
-            while (s->full)
-                pthread_cond_wait(&pool.cv_free, &pool.mu);
-            bool failed = pool.failed;
-            pthread_mutex_unlock(&pool.mu);
-            if (failed)
-                break;
-            double tw1 = nowp(); T_wait += tw1 - tw0;
-            lgr_frame_sample(&sc, t0 + k / o.fps, &fr);
-            lgr_camera_setup(&sc, &fr, cams[c], o.width_px, o.height_px, o.fov_deg, &cam, NULL, 0);
-            lgr_gl_draw(gl, &sc, &fr, &cam, &o, s->px);
-            T_draw += nowp() - tw1;
-            copy_frame(&sc, &fr, &s->frame);
-            snprintf(s->path, sizeof s->path, "%s/frame_%05d.png", dir, k);
-            snprintf(s->camera, sizeof s->camera, "%s", cams[c]);
-            pthread_mutex_lock(&pool.mu);
-            s->full = true;
-            /* slots are filled in ring order, so the queue tail is `next` */
-            pool.count++;
-            pthread_cond_signal(&pool.cv_full);
-            pthread_mutex_unlock(&pool.mu);
-            next = (next + 1) % pool.nslots;
+        for (int i = started; i < j->nlanes; i++) {   /* the last lane, or lanes that could not start */
+            lanes[i] = (Lane){ j, i };
+            lane_main(&lanes[i]);
+        }
+        for (int i = 0; i < started; i++)
+            pthread_join(th[i], NULL);
+        pthread_mutex_destroy(&j->mu);
+        if (j->failed) {
+            lgr_seterr(err, errlen, "%s", j->err);
+            rc = -1;
         }
     }
-    pthread_mutex_lock(&pool.mu);
-    pool.quit = true;
-    pthread_cond_broadcast(&pool.cv_full);
-    pthread_mutex_unlock(&pool.mu);
-    for (int i = 0; i < nth; i++)
-        pthread_join(th[i], NULL);
-    if (rc == 0 && pool.failed) {
-        lgr_seterr(err, errlen, "%s: cannot write PNG", pool.fail_path);
-        rc = -1;
-    }
-    for (int i = 0; pool.slots && i < pool.nslots; i++) {
-        free(pool.slots[i].px);
-        lgr_frame_free(&pool.slots[i].frame);
-    }
-    free(pool.slots);
-    pthread_cond_destroy(&pool.cv_full);
-    pthread_cond_destroy(&pool.cv_free);
-    pthread_mutex_destroy(&pool.mu);
-    fprintf(stderr, "wait %.3f draw %.3f\n", T_wait, T_draw);
-    lgr_gl_destroy(gl);
-    lgr_frame_free(&fr);
+    free(j);
     lgr_scene_free(&sc);
     return rc;
 }
