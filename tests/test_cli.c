@@ -1,0 +1,151 @@
+/* test_cli.c - the lgsim command line contract: exit statuses, messages that
+ * name the file and line, and no result files after bad input. Runs the
+ * binary named by LGSIM_BIN (make test sets it) from the repository root. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+static const char *lgsim_bin(void)
+{
+    const char *b = getenv("LGSIM_BIN");
+    return b ? b : "./build/lgsim";
+}
+
+static char out_dir[256];
+static char err_text[8192];
+
+/* Run `lgsim ARGS` with stderr captured; returns the exit status. */
+static int lgsim(const char *args)
+{
+    char cmd[2048], err_path[300];
+    snprintf(err_path, sizeof err_path, "%s.stderr", out_dir);
+    snprintf(cmd, sizeof cmd, "%s %s >/dev/null 2>'%s'", lgsim_bin(), args, err_path);
+    int st = system(cmd);
+    FILE *f = fopen(err_path, "r");
+    size_t n = f ? fread(err_text, 1, sizeof err_text - 1, f) : 0;
+    err_text[n] = 0;
+    if (f)
+        fclose(f);
+    remove(err_path);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int exists(const char *dir, const char *name)
+{
+    char p[400];
+    struct stat sb;
+    snprintf(p, sizeof p, "%s/%s", dir, name);
+    return stat(p, &sb) == 0;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(out_dir, sizeof out_dir, "/tmp/lgsim_cli_%d", (int)getpid());
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    char cmd[300];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", out_dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+/* Bad input: exit 2, FILE:LINE: message, and nothing that looks like a result. */
+static void expect_bad_input(const char *args, const char *must_contain)
+{
+    char full[1024];
+    snprintf(full, sizeof full, "run %s --out '%s' --quiet", args, out_dir);
+    int rc = lgsim(full);
+    if (rc != 2 || !strstr(err_text, must_contain))
+        fail_msg("lgsim %s: exit %d, stderr: %s (expected exit 2 and '%s')", full, rc, err_text, must_contain);
+    assert_false(exists(out_dir, "summary.json"));
+    assert_false(exists(out_dir, "timeseries.csv"));
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    expect_bad_input("scenarios/no_such.cfg", "scenarios/no_such.cfg");
+    expect_bad_input("scenarios/hl20_two_wheel.cfg --set model.gears.left_main.oleo.strok_m=0.2",
+                     "did you mean 'stroke_m'");
+    expect_bad_input("scenarios/hl20_two_wheel.cfg --set model.airframe.mass_kg=-5", "mass_kg");
+    expect_bad_input("scenarios/hl20_two_wheel.cfg --set initial.sink_rate_mps=nan", "finite");
+    expect_bad_input("scenarios/hl20_two_wheel.cfg --set environment.surface.friction=-0.1", "friction");
+    expect_bad_input("scenarios/hl20_two_wheel.cfg --set no_such_key=1", "no_such_key");
+    expect_bad_input("scenarios/hl20_two_wheel.cfg --set dt_s=0.01 --set output_interval_s=0.01",
+                     "largest stable step");
+    /* a scenario file with a typo, a wrong type and a syntax error */
+    char path[300];
+    snprintf(path, sizeof path, "%s.typo.cfg", out_dir);
+    write_file(path, "name = \"x\";\nmodel = \"/work/main/models/hl20.cfg\";\nduraton_s = 1.0;\n");
+    char args[600];
+    snprintf(args, sizeof args, "'%s'", path);
+    expect_bad_input(args, ":3:");
+    assert_non_null(strstr(err_text, "did you mean 'duration_s'"));
+    write_file(path, "name = \"x\";\nmodel = \"x.cfg\";\nduration_s = \"long\";\n");
+    expect_bad_input(args, ":3:");
+    write_file(path, "name = \"x\"\nmodel = ;\n");
+    expect_bad_input(args, ".typo.cfg:");
+    remove(path);
+}
+
+/* A run leaving its valid range: exit 3, the time and the element named, the
+ * partial series kept under a name that is not a result, no summary. */
+static void test_out_of_range(void **state)
+{
+    (void)state;
+    char args[600];
+    snprintf(args, sizeof args, "run scenarios/drop_test.cfg --set initial.sink_rate_mps=30 --out '%s' --quiet",
+             out_dir);
+    assert_int_equal(lgsim(args), 3);
+    assert_non_null(strstr(err_text, "t="));
+    assert_non_null(strstr(err_text, "gears.left_main"));
+    assert_false(exists(out_dir, "summary.json"));
+    assert_false(exists(out_dir, "timeseries.csv"));
+    assert_true(exists(out_dir, "timeseries.partial.csv"));
+    assert_true(exists(out_dir, "error.txt"));
+}
+
+static void test_run_and_help(void **state)
+{
+    (void)state;
+    char args[600];
+    snprintf(args, sizeof args, "run scenarios/hl20_two_wheel.cfg --out '%s' --quiet", out_dir);
+    assert_int_equal(lgsim(args), 0);
+    assert_true(exists(out_dir, "summary.json"));
+    assert_true(exists(out_dir, "timeseries.csv"));
+    assert_false(exists(out_dir, "timeseries.partial.csv"));
+    assert_int_equal(lgsim("--help"), 0);
+    assert_int_equal(lgsim("run --help"), 0);
+    assert_int_equal(lgsim("frobnicate"), 2);
+    assert_int_equal(lgsim(""), 2);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_out_of_range),
+        cmocka_unit_test(test_run_and_help),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
