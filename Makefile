@@ -21,7 +21,7 @@ LDLIBS   = -lode -lccd -lconfig -lm
 RENDER_LDLIBS = -lOSMesa -lpng -lcairo -lpthread
 TEST_LDLIBS   = -lcmocka
 
-DEB_PACKAGES = libode-dev libccd-dev libcmocka-dev libpng-dev libconfig-dev libosmesa6-dev libcairo2-dev
+DEB_PACKAGES = pkg-config libode-dev libccd-dev libcmocka-dev libpng-dev libconfig-dev libosmesa6-dev libcairo2-dev
 
 LIB_SRC    = $(wildcard src/laws/*.c src/model/*.c src/sim/*.c src/io/*.c src/study/*.c)
 LIB_OBJ    = $(LIB_SRC:%.c=$(BUILD)/%.o)

@@ -94,6 +94,12 @@ static void test_one_wheel_10kN_folds(void **state)
     assert_true(lg_sim_collapsed(r.sim));
     assert_string_equal(lg_sim_end_reason(r.sim), "belly_strike");
     remove_run(&r);
+    /* without airframe contact (as the paper's model) the fold goes on past 90 deg */
+    const char *no_stop[] = {"stop_on_collapse=false"};
+    lgRun free_run = run_scenario("scenarios/hl20_one_wheel_10kN.cfg", no_stop, 1);
+    assert_true(gear(&free_run, "left_main").max_strut_angle_deg > 90.0);
+    assert_string_equal(lg_sim_end_reason(free_run.sim), "duration");
+    remove_run(&free_run);
 }
 
 static void test_one_wheel_100kN_holds(void **state)

@@ -294,7 +294,7 @@ static int write_summary(const lgSim *sim, const char *path)
     fprintf(f, "  \"end_reason\": \"%s\",\n", sim->end_reason);
     fprintf(f, "  \"collapsed\": %s,\n", lg_sim_collapsed(sim) ? "true" : "false");
     fprintf(f, "  \"belly_strike\": ");
-    if (strcmp(sim->end_reason, "belly_strike") == 0)
+    if (sim->belly_point[0])
         fprintf(f, "{\"point\": \"%s\", \"t_s\": %.9g},\n", sim->belly_point, sim->belly_strike_s);
     else
         fprintf(f, "null,\n");

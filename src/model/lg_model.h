@@ -174,7 +174,7 @@ typedef struct lgScenarioDef {
     lgInitialDef initial;
     lgEnvironmentDef environment;
     lgDropTestDef drop_test;
-    bool stop_on_collapse;           /* end the run once a gear collapses and the airframe strikes */
+    bool stop_on_collapse;           /* true: a belly strike ends the run; false: recorded, the run goes on */
 } lgScenarioDef;
 
 void lg_default_oleo(lgOleoDef *oleo);

@@ -130,15 +130,21 @@ void lg_sim_destroy(lgSim *sim)
     free(sim);
 }
 
-/* Airframe contact with the surface ends the run as a result. */
+/* Airframe contact with the surface ends the run as a result; with
+ * stop_on_collapse = false it is recorded and the run goes on (the airframe
+ * then has no contact force, as in the paper's model). */
 static void check_belly_strike(lgSim *sim)
 {
     const lgAirframeDef *af = &sim->def.model.airframe;
+    if (sim->belly_point[0])
+        return; /* the first strike is the one reported */
     for (int i = 0; i < af->contact_point_count; i++) {
         lgVec3 p = lg_body_point_world(sim->airframe, lg_v3_from(af->contact_points[i].position_m));
         if (lg_v3_dot(p, sim->surface_up_w) <= 0.0) {
-            sim->finished = true;
-            sim->end_reason = "belly_strike";
+            if (sim->def.stop_on_collapse) {
+                sim->finished = true;
+                sim->end_reason = "belly_strike";
+            }
             sim->belly_strike_s = sim->t_s;
             snprintf(sim->belly_point, sizeof sim->belly_point, "%s", af->contact_points[i].name);
             return;
@@ -301,8 +307,9 @@ void lg_sim_print_summary(const lgSim *sim, FILE *to)
 {
     fprintf(to, "%s (%s): %.3f s simulated in %ld steps of %g s, %.3f s wall, ended by %s", sim->def.name,
             sim->def.model.name, sim->t_s, sim->steps, sim->def.dt_s, sim->wall_s, sim->end_reason);
-    if (strcmp(sim->end_reason, "belly_strike") == 0)
-        fprintf(to, " (%s at %.3f s)", sim->belly_point, sim->belly_strike_s);
+    if (sim->belly_point[0])
+        fprintf(to, "%s airframe struck the surface (%s at %.3f s)", sim->finished ? ";" : "",
+                sim->belly_point, sim->belly_strike_s);
     fprintf(to, "\n%-12s %10s %10s %11s %13s %12s %s\n", "gear", "touch_s", "stroke_m", "angle_deg", "bearing_kN",
             "tyre_kN", "state");
     for (int i = 0; i < sim->gear_count; i++) {
