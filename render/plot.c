@@ -1,4 +1,12 @@
-/* plot.c - time-history figures with cairo. */
+/* plot.c - time-history figures with cairo image surfaces.
+ * landing.png reproduces the paper's four-panel figure (wheel height, strut
+ * angle, shock compression, strut-to-airframe bearing load, one curve per
+ * gear); tyre_forces.png the tyre force components; lg_plot_channels any
+ * recorded columns, grouped into panels by unit. */
+#define _POSIX_C_SOURCE 200809L
+#include <cairo.h>
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lg_render_internal.h"
@@ -14,4 +22,436 @@ void lgr_gear_colour(const char *gear, int index, double rgb[3])
     else if (strstr(gear, "right")) c = blue;
     else if (strstr(gear, "nose")) c = red;
     memcpy(rgb, c, 3 * sizeof *rgb);
+}
+
+#define MAX_SERIES 16
+typedef struct Series {
+    const lgCsv *csv;
+    int col;
+    double rgb[3];
+    char label[LGR_NAME];
+} Series;
+
+typedef struct Panel {
+    char title[128], unit[16];
+    double scale;             /* file unit -> displayed unit */
+    Series s[MAX_SERIES];
+    int ns;
+} Panel;
+
+/* Unit of a column from its name suffix, and the displayed unit/scale. */
+static void unit_of(const char *name, char *unit, size_t n, double *scale, double maxabs)
+{
+    const char *u = strrchr(name, '_');
+    *scale = 1;
+    u = u ? u + 1 : "";
+    if (strcmp(u, "m") == 0 && maxabs < 0.5) { snprintf(unit, n, "mm"); *scale = 1000; }
+    else if (strcmp(u, "m") == 0) snprintf(unit, n, "m");
+    else if (strcmp(u, "deg") == 0) snprintf(unit, n, "deg");
+    else if (strcmp(u, "n") == 0 && maxabs >= 5000) { snprintf(unit, n, "kN"); *scale = 1e-3; }
+    else if (strcmp(u, "n") == 0) snprintf(unit, n, "N");
+    else if (strcmp(u, "nm") == 0) snprintf(unit, n, "N m");
+    else if (strcmp(u, "mps") == 0) snprintf(unit, n, "m/s");
+    else if (strcmp(u, "rad") == 0) snprintf(unit, n, "rad");
+    else if (strcmp(u, "s") == 0) snprintf(unit, n, "s");
+    else if (strcmp(u, "pa") == 0) snprintf(unit, n, "Pa");
+    else snprintf(unit, n, "%s", u);
+}
+
+static double col_maxabs(const lgCsv *c, int col)
+{
+    double m = 0;
+    for (int r = 0; r < c->nrows; r++) {
+        double v = fabs(lg_csv_at(c, r, col));
+        if (isfinite(v) && v > m) m = v;
+    }
+    return m;
+}
+
+static double nice_step(double range, int target)
+{
+    double raw = range / target, p = pow(10, floor(log10(raw))), f = raw / p;
+    return (f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10) * p;
+}
+
+static void tick_label(char *buf, size_t n, double v, double step)
+{
+    int dec = step >= 1 ? 0 : (int)ceil(-log10(step) - 1e-9);
+    if (fabs(v) < step * 1e-6) v = 0;   /* no "-0" */
+    snprintf(buf, n, "%.*f", dec, v);
+}
+
+static void text_at(cairo_t *cr, double x, double y, const char *s, double ax, double ay)
+{
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s, &e);
+    cairo_move_to(cr, x - ax * e.width - e.x_bearing, y - ay * e.height - e.y_bearing);
+    cairo_show_text(cr, s);
+}
+
+static void draw_panel(cairo_t *cr, const Panel *p, double X, double Y, double W, double H,
+                       double t0, double t1)
+{
+    double ml = 100, mr = 24, mt = 44, mb = 64;
+    double px = X + ml, py = Y + mt, pw = W - ml - mr, ph = H - mt - mb;
+    /* y range over all series */
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < p->ns; i++)
+        for (int r = 0; r < p->s[i].csv->nrows; r++) {
+            double v = lg_csv_at(p->s[i].csv, r, p->s[i].col) * p->scale;
+            if (isfinite(v)) { lo = fmin(lo, v); hi = fmax(hi, v); }
+        }
+    if (!(lo <= hi)) { lo = 0; hi = 1; }
+    if (hi - lo < 1e-12 * fmax(1, fabs(hi))) { lo -= 1; hi += 1; }
+    double ys = nice_step(hi - lo, 6);
+    lo = floor(lo / ys) * ys;
+    hi = ceil(hi / ys) * ys;
+    if (!(t1 > t0)) t1 = t0 + 1;
+    double xs = nice_step(t1 - t0, 8);
+
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_rectangle(cr, px, py, pw, ph);
+    cairo_fill(cr);
+    cairo_set_font_size(cr, 17);
+    char buf[64];
+    /* grid, ticks and labels */
+    cairo_set_line_width(cr, 1);
+    for (double v = lo; v <= hi + ys * 1e-6; v += ys) {
+        double y = py + ph - (v - lo) / (hi - lo) * ph;
+        cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+        cairo_move_to(cr, px, floor(y) + 0.5); cairo_line_to(cr, px + pw, floor(y) + 0.5); cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, px - 6, floor(y) + 0.5); cairo_line_to(cr, px, floor(y) + 0.5); cairo_stroke(cr);
+        tick_label(buf, sizeof buf, v, ys);
+        text_at(cr, px - 10, y, buf, 1.0, 0.5);
+    }
+    for (double v = ceil(t0 / xs) * xs; v <= t1 + xs * 1e-6; v += xs) {
+        double x = px + (v - t0) / (t1 - t0) * pw;
+        cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+        cairo_move_to(cr, floor(x) + 0.5, py); cairo_line_to(cr, floor(x) + 0.5, py + ph); cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, floor(x) + 0.5, py + ph); cairo_line_to(cr, floor(x) + 0.5, py + ph + 6); cairo_stroke(cr);
+        tick_label(buf, sizeof buf, v, xs);
+        text_at(cr, x, py + ph + 10, buf, 0.5, 0.0);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_rectangle(cr, floor(px) + 0.5, floor(py) + 0.5, floor(pw), floor(ph));
+    cairo_stroke(cr);
+    /* axis labels and title */
+    cairo_set_font_size(cr, 18);
+    text_at(cr, px + pw / 2, Y + H - 8, "time (s)", 0.5, 1.0);
+    snprintf(buf, sizeof buf, "%s%s%s%s", p->title, p->unit[0] ? " (" : "", p->unit, p->unit[0] ? ")" : "");
+    cairo_save(cr);
+    cairo_translate(cr, X + 22, py + ph / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    text_at(cr, 0, 0, buf, 0.5, 0.5);
+    cairo_restore(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 19);
+    text_at(cr, px + pw / 2, Y + 12, p->title, 0.5, 0.0);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    if (p->ns == 0) {
+        cairo_set_source_rgb(cr, 0.5, 0.5, 0.5);
+        text_at(cr, px + pw / 2, py + ph / 2, "no data", 0.5, 0.5);
+        return;
+    }
+    /* curves, clipped to the plot area; NaN breaks the line */
+    cairo_save(cr);
+    cairo_rectangle(cr, px, py, pw, ph);
+    cairo_clip(cr);
+    cairo_set_line_width(cr, 2.5);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (int i = 0; i < p->ns; i++) {
+        const Series *s = &p->s[i];
+        const lgCsv *c = s->csv;
+        cairo_set_source_rgb(cr, s->rgb[0], s->rgb[1], s->rgb[2]);
+        bool pen = false;
+        for (int r = 0; r < c->nrows; r++) {
+            double t = lg_csv_at(c, r, 0), v = lg_csv_at(c, r, s->col) * p->scale;
+            if (!isfinite(t) || !isfinite(v)) { pen = false; continue; }
+            double x = px + (t - t0) / (t1 - t0) * pw, y = py + ph - (v - lo) / (hi - lo) * ph;
+            if (pen) cairo_line_to(cr, x, y); else cairo_move_to(cr, x, y);
+            pen = true;
+        }
+        cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    /* legend, top right inside the plot */
+    cairo_set_font_size(cr, 16);
+    double lw = 0;
+    for (int i = 0; i < p->ns; i++) {
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, p->s[i].label, &e);
+        lw = fmax(lw, e.x_advance);
+    }
+    double lx = px + pw - lw - 64, ly = py + 10, lh = 22;
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+    cairo_rectangle(cr, lx, ly, lw + 54, p->ns * lh + 10);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+    cairo_set_line_width(cr, 1);
+    cairo_stroke(cr);
+    for (int i = 0; i < p->ns; i++) {
+        double y = ly + 5 + lh * (i + 0.5);
+        cairo_set_source_rgb(cr, p->s[i].rgb[0], p->s[i].rgb[1], p->s[i].rgb[2]);
+        cairo_set_line_width(cr, 3);
+        cairo_move_to(cr, lx + 8, y); cairo_line_to(cr, lx + 38, y); cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text_at(cr, lx + 46, y, p->s[i].label, 0.0, 0.5);
+    }
+}
+
+/* Renders panels in a rows x cols grid under a title and writes the PNG. */
+static int write_figure(const char *path, const char *title, const Panel *p, int np, int cols,
+                        int w, int h, double t0, double t1, char *err, size_t errlen)
+{
+    cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    cairo_t *cr = cairo_create(surf);
+    cairo_set_source_rgb(cr, 0.97, 0.97, 0.97);
+    cairo_paint(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    cairo_set_font_size(cr, 24);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    double top = 50;
+    text_at(cr, w / 2.0, 14, title, 0.5, 0.0);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    int rows = (np + cols - 1) / cols;
+    double cw = (double)w / cols, ch = (h - top) / (rows > 0 ? rows : 1);
+    for (int i = 0; i < np; i++)
+        draw_panel(cr, &p[i], (i % cols) * cw, top + (i / cols) * ch, cw, ch, t0, t1);
+    cairo_destroy(cr);
+    cairo_status_t st = cairo_surface_write_to_png(surf, path);
+    cairo_surface_destroy(surf);
+    if (st != CAIRO_STATUS_SUCCESS) {
+        lgr_seterr(err, errlen, "%s: %s", path, cairo_status_to_string(st));
+        return -1;
+    }
+    return 0;
+}
+
+/* Title: scenario name from scene.json, else the directory name. */
+static void run_title(const char *run_dir, char *title, size_t n)
+{
+    lgrScene sc;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/scene.json", run_dir);
+    char *text = lgr_read_file(path, NULL);
+    lgJson *root = text ? lg_json_parse(text, NULL, 0) : NULL;
+    free(text);
+    const char *sc_name = lg_json_string_or(root, "scenario", NULL);
+    const char *model = lg_json_string_or(root, "model", NULL);
+    (void)sc;
+    if (sc_name) {
+        snprintf(title, n, "%s%s%s", sc_name, model ? " - " : "", model ? model : "");
+    } else {
+        size_t len = strlen(run_dir);
+        while (len > 1 && run_dir[len - 1] == '/') len--;
+        const char *b = run_dir + len;
+        while (b > run_dir && b[-1] != '/') b--;
+        snprintf(title, n, "%.*s", (int)(run_dir + len - b), b);
+    }
+    lg_json_free(root);
+}
+
+static void sort_names(char names[][LGR_NAME], int n)
+{
+    /* left, right, nose first in the paper's order, others after, stable */
+    for (int i = 1; i < n; i++)
+        for (int k = i; k > 0; k--) {
+            int ra = strstr(names[k - 1], "left") ? 0 : strstr(names[k - 1], "right") ? 1 : strstr(names[k - 1], "nose") ? 2 : 3;
+            int rb = strstr(names[k], "left") ? 0 : strstr(names[k], "right") ? 1 : strstr(names[k], "nose") ? 2 : 3;
+            if (rb >= ra)
+                break;
+            char t[LGR_NAME];
+            memcpy(t, names[k], LGR_NAME);
+            memcpy(names[k], names[k - 1], LGR_NAME);
+            memcpy(names[k - 1], t, LGR_NAME);
+        }
+}
+
+/* One panel with the column <gear><suffix> of every gear. */
+static void gear_panel(Panel *p, const lgCsv *c, char gears[][LGR_NAME], int ng,
+                       const char *title, const char *suffix)
+{
+    memset(p, 0, sizeof *p);
+    snprintf(p->title, sizeof p->title, "%s", title);
+    double maxabs = 0;
+    for (int g = 0; g < ng && p->ns < MAX_SERIES; g++) {
+        char col[256];
+        snprintf(col, sizeof col, "%s%s", gears[g], suffix);
+        int ci = lg_csv_col(c, col);
+        if (ci < 0)
+            continue;
+        Series *s = &p->s[p->ns++];
+        s->csv = c;
+        s->col = ci;
+        lgr_gear_colour(gears[g], g, s->rgb);
+        snprintf(s->label, sizeof s->label, "%s", gears[g]);
+        maxabs = fmax(maxabs, col_maxabs(c, ci));
+    }
+    unit_of(suffix, p->unit, sizeof p->unit, &p->scale, maxabs);
+}
+
+int lg_plot_run(const char *run_dir, char *err, size_t errlen)
+{
+    char path[4096], title[256];
+    snprintf(path, sizeof path, "%s/timeseries.csv", run_dir);
+    lgCsv *c = lg_csv_load(path, err, errlen);
+    if (!c)
+        return -1;
+    if (c->nrows < 1 || c->ncols < 2) {
+        lgr_seterr(err, errlen, "%s: no data", path);
+        lg_csv_free(c);
+        return -1;
+    }
+    /* gears: prefixes of any per-gear column */
+    static const char *sfx[] = { ".wheel_height_m", ".strut_angle_deg", ".stroke_m", ".bearing_force_n",
+                                 ".tyre_normal_n", ".tyre_longitudinal_n", ".tyre_lateral_n" };
+    char gears[MAX_SERIES][LGR_NAME];
+    int ng = 0;
+    for (int i = 1; i < c->ncols; i++)
+        for (size_t k = 0; k < sizeof sfx / sizeof sfx[0]; k++) {
+            size_t ln = strlen(c->names[i]), ls = strlen(sfx[k]);
+            if (ln <= ls || ln - ls >= LGR_NAME || strcmp(c->names[i] + ln - ls, sfx[k]) != 0)
+                continue;
+            char g[LGR_NAME];
+            memcpy(g, c->names[i], ln - ls);
+            g[ln - ls] = '\0';
+            int dup = 0;
+            for (int q = 0; q < ng; q++) dup |= strcmp(gears[q], g) == 0;
+            if (!dup && ng < MAX_SERIES)
+                memcpy(gears[ng++], g, LGR_NAME);
+        }
+    sort_names(gears, ng);
+    run_title(run_dir, title, sizeof title);
+    double t0 = lg_csv_at(c, 0, 0), t1 = lg_csv_at(c, c->nrows - 1, 0);
+
+    snprintf(path, sizeof path, "%s/plots", run_dir);
+    int rc = lgr_mkdirs(path);
+    if (rc) lgr_seterr(err, errlen, "%s: cannot create directory", path);
+    Panel *p = calloc(4, sizeof *p);
+    if (!p) { lg_csv_free(c); lgr_seterr(err, errlen, "out of memory"); return -1; }
+    if (rc == 0) {
+        gear_panel(&p[0], c, gears, ng, "Wheel height", ".wheel_height_m");
+        gear_panel(&p[1], c, gears, ng, "Strut angle", ".strut_angle_deg");
+        gear_panel(&p[2], c, gears, ng, "Shock compression (stroke)", ".stroke_m");
+        gear_panel(&p[3], c, gears, ng, "Strut-to-airframe bearing load", ".bearing_force_n");
+        snprintf(path, sizeof path, "%s/plots/landing.png", run_dir);
+        rc = write_figure(path, title, p, 4, 2, 1600, 1200, t0, t1, err, errlen);
+    }
+    if (rc == 0) {
+        gear_panel(&p[0], c, gears, ng, "Tyre normal force", ".tyre_normal_n");
+        gear_panel(&p[1], c, gears, ng, "Tyre longitudinal force", ".tyre_longitudinal_n");
+        gear_panel(&p[2], c, gears, ng, "Tyre lateral force", ".tyre_lateral_n");
+        snprintf(path, sizeof path, "%s/plots/tyre_forces.png", run_dir);
+        char t2[300];
+        snprintf(t2, sizeof t2, "%s: tyre forces", title);
+        rc = write_figure(path, t2, p, 3, 1, 1600, 1200, t0, t1, err, errlen);
+    }
+    free(p);
+    lg_csv_free(c);
+    return rc;
+}
+
+int lg_plot_channels(const char *run_dir, const char *const *channels, int n,
+                     const char *out_png, int width_px, int height_px,
+                     char *err, size_t errlen)
+{
+    char path[4096], title[256];
+    lgCsv *csv[2] = { NULL, NULL };
+    static const char *files[2] = { "timeseries.csv", "states.csv" };
+    if (n <= 0 || !channels) {
+        lgr_seterr(err, errlen, "no channels to plot");
+        return -1;
+    }
+    Panel *p = calloc(MAX_SERIES, sizeof *p);
+    int np = 0, rc = 0;
+    if (!p) { lgr_seterr(err, errlen, "out of memory"); return -1; }
+    double t0 = INFINITY, t1 = -INFINITY;
+    for (int i = 0; i < n && rc == 0; i++) {
+        const lgCsv *c = NULL;
+        int col = -1;
+        for (int f = 0; f < 2 && col < 0; f++) {
+            if (!csv[f]) {
+                snprintf(path, sizeof path, "%s/%s", run_dir, files[f]);
+                csv[f] = lg_csv_load(path, NULL, 0);
+            }
+            if (csv[f] && (col = lg_csv_col(csv[f], channels[i])) >= 0)
+                c = csv[f];
+        }
+        if (!c || col <= 0) {
+            lgr_seterr(err, errlen, "channel '%s' is not in timeseries.csv or states.csv", channels[i]);
+            rc = -1;
+            break;
+        }
+        t0 = fmin(t0, lg_csv_at(c, 0, 0));
+        t1 = fmax(t1, lg_csv_at(c, c->nrows - 1, 0));
+        char unit[16];
+        double scale;
+        unit_of(channels[i], unit, sizeof unit, &scale, col_maxabs(c, col));
+        /* same unit -> same panel; the suffix decides, scale may differ: use the first's */
+        const char *u = strrchr(channels[i], '_');
+        int k;
+        for (k = 0; k < np; k++) {
+            const char *u0 = strrchr(p[k].title, '_');
+            if ((u && u0 && strcmp(u, u0) == 0) || (!u && !u0))
+                break;
+        }
+        if (k == np) {
+            if (np == MAX_SERIES) { lgr_seterr(err, errlen, "too many panels"); rc = -1; break; }
+            memset(&p[np], 0, sizeof p[np]);
+            snprintf(p[np].title, sizeof p[np].title, "%s", channels[i]);   /* renamed below */
+            snprintf(p[np].unit, sizeof p[np].unit, "%s", unit);
+            p[np].scale = scale;
+            np++;
+        }
+        if (p[k].ns < MAX_SERIES) {
+            Series *s = &p[k].s[p[k].ns++];
+            s->csv = c;
+            s->col = col;
+            snprintf(s->label, sizeof s->label, "%s", channels[i]);
+        }
+    }
+    if (rc == 0) {
+        for (int k = 0; k < np; k++) {
+            /* colours: gear colours when each gear appears once, else a palette */
+            bool unique = true;
+            for (int a = 0; a < p[k].ns; a++)
+                for (int b = 0; b < a; b++) {
+                    double ca[3], cb[3];
+                    lgr_gear_colour(p[k].s[a].label, a, ca);
+                    lgr_gear_colour(p[k].s[b].label, b, cb);
+                    unique &= memcmp(ca, cb, sizeof ca) != 0;
+                }
+            static const double pal[6][3] = { { 0.0, 0.45, 0.75 }, { 0.85, 0.35, 0.0 }, { 0.0, 0.6, 0.3 },
+                                              { 0.8, 0.0, 0.5 }, { 0.4, 0.3, 0.7 }, { 0.5, 0.5, 0.0 } };
+            for (int a = 0; a < p[k].ns; a++) {
+                if (unique) lgr_gear_colour(p[k].s[a].label, a, p[k].s[a].rgb);
+                else memcpy(p[k].s[a].rgb, pal[a % 6], sizeof pal[0]);
+            }
+            if (p[k].ns > 1)
+                snprintf(p[k].title, sizeof p[k].title, "%s", p[k].unit[0] ? "" : "value");
+            if (p[k].ns > 1 && p[k].unit[0]) {
+                /* a shared panel is titled by its quantity's unit */
+                const char *name = strcmp(p[k].unit, "kN") == 0 || strcmp(p[k].unit, "N") == 0 ? "Force"
+                                 : strcmp(p[k].unit, "m") == 0 || strcmp(p[k].unit, "mm") == 0 ? "Length"
+                                 : strcmp(p[k].unit, "deg") == 0 ? "Angle" : "Value";
+                snprintf(p[k].title, sizeof p[k].title, "%s", name);
+            }
+        }
+        int cols = np > 3 ? 2 : 1, rows = (np + cols - 1) / cols;
+        int w = width_px > 0 ? width_px : 1600, h = height_px > 0 ? height_px : 100 + 420 * rows;
+        if (!out_png) {
+            snprintf(path, sizeof path, "%s/plots", run_dir);
+            lgr_mkdirs(path);
+            snprintf(path, sizeof path, "%s/plots/channels.png", run_dir);
+            out_png = path;
+        }
+        run_title(run_dir, title, sizeof title);
+        rc = write_figure(out_png, title, p, np, cols, w, h, t0, t1, err, errlen);
+    }
+    free(p);
+    lg_csv_free(csv[0]);
+    lg_csv_free(csv[1]);
+    return rc;
 }

@@ -101,7 +101,7 @@ static void *lane_main(void *arg)
             char path[4096];
             snprintf(path, sizeof path, "%s/frame_%05d.png", j->dirs[c], k);
             if (lgr_png_write(path, img, w, h, (int)stride, true, false, o->png_level, o->png_filter)) {
-                snprintf(msg, sizeof msg, "%s: cannot write PNG", path);
+                snprintf(msg, sizeof msg, "%.1000s: cannot write PNG", path);
                 job_fail(j, msg);
             }
         }
