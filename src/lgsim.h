@@ -36,6 +36,7 @@ int lg_sim_step(lgSim *sim, double host_dt_s, lgError *err);
 /* True once the run has ended (duration reached, belly strike, stopped). */
 bool lg_sim_finished(const lgSim *sim);
 double lg_sim_time_s(const lgSim *sim);
+long lg_sim_step_count(const lgSim *sim);
 
 /* An external wrench from an embedding host, in body axes at the CG, held
  * until changed (e.g. the host's aerodynamic forces). */

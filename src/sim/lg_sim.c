@@ -190,6 +190,7 @@ int lg_sim_step(lgSim *sim, double host_dt_s, lgError *err)
 
 bool lg_sim_finished(const lgSim *sim) { return sim->finished; }
 double lg_sim_time_s(const lgSim *sim) { return sim->t_s; }
+long lg_sim_step_count(const lgSim *sim) { return sim->steps; }
 bool lg_sim_collapsed(const lgSim *sim)
 {
     for (int i = 0; i < sim->gear_count; i++)
