@@ -16,7 +16,7 @@ ifeq ($(SAN),1)
   OPT   := -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 endif
 CAIRO_CFLAGS = $(shell pkg-config --cflags cairo 2>/dev/null)
-CFLAGS  += $(CSTD) $(WARN) $(OPT) -Isrc -Irender $(CAIRO_CFLAGS)
+CFLAGS  += $(EXTRA_CFLAGS) $(CSTD) $(WARN) $(OPT) -Isrc -Irender $(CAIRO_CFLAGS)
 LDLIBS   = -lode -lccd -lconfig -lm
 RENDER_LDLIBS = -lOSMesa -lpng -lcairo -lpthread
 TEST_LDLIBS   = -lcmocka

@@ -124,11 +124,10 @@ static int list_bodies(const lgSim *sim, lgBodyRef *out)
     snprintf(out[n++].name, sizeof out[0].name, "airframe");
     for (int i = 0; i < sim->gear_count; i++) {
         const lgGear *g = &sim->gears[i];
-        const char *parts[5] = {"strut", "extension", "wheel", "stay_lower", "stay_upper"};
-        dBodyID bodies[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
-        for (int k = 0; k < 5; k++) {
-            if (!bodies[k])
-                continue;
+        const char *parts[LG_GEAR_BODY_MAX];
+        dBodyID bodies[LG_GEAR_BODY_MAX];
+        int count = lg_gear_bodies(g, bodies, parts);
+        for (int k = 0; k < count; k++) {
             out[n].body = bodies[k];
             snprintf(out[n++].name, sizeof out[0].name, "%s.%s", g->def->name, parts[k]);
         }
@@ -138,7 +137,7 @@ static int list_bodies(const lgSim *sim, lgBodyRef *out)
 
 static void states_row(lgSim *sim, FILE *f, lgPass pass)
 {
-    lgBodyRef bodies[6 * LG_MAX_GEARS + 1];
+    lgBodyRef bodies[LG_GEAR_BODY_MAX * LG_MAX_GEARS + 1];
     int n = list_bodies(sim, bodies);
     if (pass == pass_header)
         fprintf(f, "t_s");
@@ -212,6 +211,12 @@ static int write_scene(const lgSim *sim, const char *path)
                    "\"axis\": ", d->name, d->tyre.radius_m, d->tyre.width_m);
         json_vec(f, lg_world_to_body_dir(g->wheel, lg_v3_ode(axis)));
         fprintf(f, ", \"role\": \"wheel\", \"gear\": \"%s\"}", d->name);
+        if (g->fork) {
+            fprintf(f, ",\n  {\"name\": \"%s.fork\", \"shape\": \"box\", \"size_m\": [%.6g, %.6g, %.6g], \"axis\": ",
+                    d->name, 0.08, d->tyre.width_m + 0.1, 0.15);
+            json_vec(f, lg_v3(0, 0, 1));
+            fprintf(f, ", \"role\": \"link\", \"gear\": \"%s\"}", d->name);
+        }
         if (d->type == lg_gear_four_bar) {
             const char *names[2] = {"stay_lower", "stay_upper"};
             const lgLinkDef *links[2] = {&d->stay_lower, &d->stay_upper};

@@ -78,6 +78,14 @@ lgTyreOutput lg_tyre_forces(const lgTyreDef *tyre, const lgTyreInput *in)
     return out;
 }
 
+/* Exact one-step solution of y' = v - rate y: y0 e^(-rate dt) + v (1 - e^(-rate dt)) / rate. */
+static double relax_step(double y0, double v, double rate, double dt_s, double *gain)
+{
+    double x = rate * dt_s;
+    *gain = x > 1e-12 ? -expm1(-x) / rate : dt_s;
+    return y0 * exp(-x) + v * *gain;
+}
+
 double lg_tyre_lateral_limit_n(double friction, double normal_n, double longitudinal_n)
 {
     double mu_n = friction * normal_n;
@@ -94,10 +102,8 @@ double lg_tyre_lateral_step(const lgTyreDef *tyre, double *deflection_m, double 
     }
     double relax_m = tyre->cornering_per_rad * normal_n / k;
     double rate = fabs(forward_speed_mps) / relax_m; /* 1/s */
-    /* exact solution over dt: y = y0 e + v_y (1 - e) / rate, e = exp(-rate dt) */
-    double x = rate * dt_s;
-    double gain = x > 1e-12 ? -expm1(-x) / rate : dt_s;
-    double y = *deflection_m * exp(-x) + lateral_speed_mps * gain;
+    double gain;
+    double y = relax_step(*deflection_m, lateral_speed_mps, rate, dt_s, &gain);
     double y_max = limit_n / k;
     if (y > y_max)
         y = y_max;
@@ -105,4 +111,29 @@ double lg_tyre_lateral_step(const lgTyreDef *tyre, double *deflection_m, double 
         y = -y_max;
     *deflection_m = y;
     return -k * y;
+}
+
+double lg_tyre_longitudinal_step(const lgTyreDef *tyre, double *deflection_m, double normal_n, double friction,
+                                 double forward_speed_mps, double spin_radps, double dt_s, double *dfx_dspin)
+{
+    *dfx_dspin = 0.0;
+    if (normal_n <= 0.0) {
+        *deflection_m = 0.0;
+        return 0.0;
+    }
+    double relax_m = tyre->longitudinal_relaxation_m;
+    double slip_speed = forward_speed_mps - spin_radps * tyre->radius_m;
+    double gain;
+    double u = relax_step(*deflection_m, slip_speed, fabs(forward_speed_mps) / relax_m, dt_s, &gain);
+    /* past a reversed lock the curve is flat: keep the state bounded there */
+    double u_max = 1.5 * relax_m;
+    if (u > u_max)
+        u = u_max, gain = 0.0;
+    if (u < -u_max)
+        u = -u_max, gain = 0.0;
+    *deflection_m = u;
+    double mu_n = friction * normal_n;
+    double sigma = u / relax_m;
+    *dfx_dspin = mu_n * lg_tyre_friction_curve_slope(tyre, sigma) * tyre->radius_m * gain / relax_m;
+    return -mu_n * lg_tyre_friction_curve(tyre, sigma);
 }

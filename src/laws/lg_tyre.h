@@ -48,6 +48,17 @@ lgTyreOutput lg_tyre_forces(const lgTyreDef *tyre, const lgTyreInput *in);
  * over dt; beyond limit_n the patch slides (y is clamped). Returns F_y. */
 double lg_tyre_lateral_step(const lgTyreDef *tyre, double *deflection_m, double normal_n, double forward_speed_mps,
                             double lateral_speed_mps, double limit_n, double dt_s);
+/* Longitudinal force with transient slip (relaxation length L): the slip
+ * deflection u obeys u' = v_s - |V_x| u / L with v_s = V_x - w R the slip
+ * speed, and F_x = -mu N f(u / L) through the friction curve. At speed
+ * u / L settles to the slip ratio (V_x - w R)/|V_x|; at rest it is the
+ * tread's deflection, so a braked aircraft is held by a spring instead of
+ * sliding on a viscous law (no drift). u is advanced exactly over dt; it
+ * saturates where the curve does (sliding). *dfx_dspin gets dF_x/dw for
+ * the semi-implicit spin update. Returns F_x. */
+double lg_tyre_longitudinal_step(const lgTyreDef *tyre, double *deflection_m, double normal_n, double friction,
+                                 double forward_speed_mps, double spin_radps, double dt_s, double *dfx_dspin);
+
 /* Lateral friction still available after the longitudinal force. */
 double lg_tyre_lateral_limit_n(double friction, double normal_n, double longitudinal_n);
 

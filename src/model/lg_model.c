@@ -30,6 +30,29 @@ void lg_default_tyre(lgTyreDef *tyre)
     tyre->rolling_resistance = 0.02;
     tyre->low_speed_mps = 0.5;
     tyre->lateral_stiffness_npm = 5.0e5;
+    tyre->longitudinal_relaxation_m = 0.1;
+}
+
+/* Brake and steering: what an absent group means (no brake; a fixed wheel)
+ * plus the defaults of the optional keys when the group is given. */
+static void lg_default_brake(lgBrakeDef *brake)
+{
+    memset(brake, 0, sizeof *brake);
+    brake->present = false;
+    brake->lag_s = 0.05;
+}
+
+static void lg_default_steering(lgSteeringDef *steering)
+{
+    memset(steering, 0, sizeof *steering);
+    steering->mode = lg_steer_fixed;
+    steering->max_angle_deg = 60.0;
+    steering->rate_dps = 30.0;
+    steering->torque_nm = 5000.0;
+    steering->damping_nmsprad = 200.0;
+    steering->trail_m = 0.0;
+    steering->fork_mass_kg = 20.0;
+    steering->fork_inertia_kgm2 = 1.0;
 }
 
 void lg_default_gear(lgGearDef *gear)
@@ -42,6 +65,8 @@ void lg_default_gear(lgGearDef *gear)
     gear->deployed_stop_damping_nmsprad = 2.0e5;
     lg_default_oleo(&gear->oleo);
     lg_default_tyre(&gear->tyre);
+    lg_default_brake(&gear->brake);
+    lg_default_steering(&gear->steering);
 }
 
 void lg_default_model(lgModelDef *model)
@@ -60,6 +85,17 @@ void lg_default_scenario(lgScenarioDef *scenario)
     scenario->environment.gravity_mps2 = 9.80665;
     scenario->environment.air_density_kgpm3 = 1.225;
     scenario->environment.lift_fraction = 1.0;
+    scenario->environment.side_force_n = 0.0;
+    scenario->stop_when_stopped = false;
+    /* deck: at rest, no history (all zero); no obstacles, no patches */
+    scenario->braking.anti_skid = false;
+    scenario->braking.target_slip = 0.12;
+    scenario->braking.gain_per_slip = 20.0;
+    scenario->braking.release_slip = 0.35;
+    scenario->arresting.present = false;
+    scenario->arresting.pendant_height_m = 0.05;
+    scenario->arresting.rise_m = 10.0;
+    scenario->arresting.damping_nspm = 0.0;
 }
 
 double lg_link_mass_kg(const lgLinkDef *link)

@@ -18,6 +18,11 @@
 #define LG_PATH_MAX 512
 #define LG_MAX_GEARS 8
 #define LG_MAX_CONTACT_POINTS 16
+#define LG_MAX_SCHEDULE_POINTS 32
+#define LG_MAX_SINUSOIDS 4
+#define LG_MAX_OBSTACLES 16
+#define LG_MAX_PATCHES 16
+#define LG_MAX_PROFILE_POINTS 16
 
 typedef enum lgOleoLaw { lg_oleo_linear = 0, lg_oleo_polytropic = 1 } lgOleoLaw;
 
@@ -62,12 +67,40 @@ typedef struct lgTyreDef {
     double rolling_resistance;       /* rolling-resistance coefficient (force / normal load) */
     double low_speed_mps;            /* below this ground speed slip uses this speed in the denominator */
     double lateral_stiffness_npm;    /* carcass lateral stiffness: relaxation length = cornering N / this */
+    double longitudinal_relaxation_m;/* rolling distance for the longitudinal slip to build up (transient slip) */
 } lgTyreDef;
 
 typedef struct lgWheelDef {
     double mass_kg;
     double spin_inertia_kgm2;        /* about the axle */
 } lgWheelDef;
+
+/* Brake: torque M = p A mu_pad R_mean n_faces (seed 002's M = Fb f Rd),
+ * applied on the axle hinge as a friction torque that can hold the wheel. */
+typedef struct lgBrakeDef {
+    bool present;
+    double piston_area_m2;           /* total piston area per friction face */
+    double pad_friction;             /* pad-disc friction coefficient */
+    double mean_radius_m;            /* mean friction radius of the disc */
+    int friction_faces;              /* number of rubbing faces */
+    double max_pressure_pa;          /* pressure at full pedal */
+    double lag_s;                    /* first-order hydraulic lag of the pressure */
+} lgBrakeDef;
+
+typedef enum lgSteeringMode { lg_steer_fixed = 0, lg_steer_steered = 1, lg_steer_castoring = 2 } lgSteeringMode;
+
+/* Swivel about the strut axis between the sprung extension and a fork that
+ * carries the axle (nose-wheel steering or castoring). */
+typedef struct lgSteeringDef {
+    lgSteeringMode mode;
+    double max_angle_deg;            /* steering angle limit either side */
+    double rate_dps;                 /* actuator rate limit */
+    double torque_nm;                /* actuator torque limit */
+    double damping_nmsprad;          /* castoring shimmy damper */
+    double trail_m;                  /* axle behind the swivel axis (mechanical trail) */
+    double fork_mass_kg;
+    double fork_inertia_kgm2;        /* about the swivel axis */
+} lgSteeringDef;
 
 typedef enum lgGearType { lg_gear_single_bar = 0, lg_gear_four_bar = 1 } lgGearType;
 typedef enum lgActuatorAttach { lg_attach_strut = 0, lg_attach_knee = 1 } lgActuatorAttach;
@@ -109,6 +142,8 @@ typedef struct lgGearDef {
     lgOleoDef oleo;
     lgWheelDef wheel;
     lgTyreDef tyre;
+    lgBrakeDef brake;
+    lgSteeringDef steering;
 } lgGearDef;
 
 typedef struct lgContactPointDef {
@@ -124,10 +159,17 @@ typedef struct lgAirframeDef {
     lgContactPointDef contact_points[LG_MAX_CONTACT_POINTS];
 } lgAirframeDef;
 
+/* Tailhook: the point on the airframe that catches the cross-deck pendant. */
+typedef struct lgHookDef {
+    bool present;
+    double point_m[3];               /* hook point, body axes */
+} lgHookDef;
+
 typedef struct lgModelDef {
     char name[LG_NAME_MAX];
     char source_path[LG_PATH_MAX];
     lgAirframeDef airframe;
+    lgHookDef hook;
     double collapse_angle_deg;       /* a strut beyond this angle counts as collapsed */
     int gear_count;
     lgGearDef gears[LG_MAX_GEARS];
@@ -155,7 +197,84 @@ typedef struct lgEnvironmentDef {
     double gust_roll_moment_nm;      /* roll-gust moment pulse about body x, + rolls right wing down */
     double gust_start_s;
     double gust_duration_s;
+    double side_force_n;             /* steady force along body y at the CG (+ right), e.g. a crosswind */
 } lgEnvironmentDef;
+
+/* A time schedule: values at times, linear in between, held outside. */
+typedef struct lgScheduleDef {
+    int count;
+    double t_s[LG_MAX_SCHEDULE_POINTS];
+    double value[LG_MAX_SCHEDULE_POINTS];
+} lgScheduleDef;
+
+typedef struct lgSinusoidDef {
+    double amplitude;                /* m for translations, deg for rotations */
+    double period_s;
+    double phase_deg;
+} lgSinusoidDef;
+
+typedef enum lgDeckAxis { lg_deck_surge, lg_deck_sway, lg_deck_heave, lg_deck_roll, lg_deck_pitch, lg_deck_yaw, lg_deck_axes } lgDeckAxis;
+
+/* The landing surface: a kinematic ODE body. Deck axes: x forward along
+ * the runway / flight deck, y right, z down, origin on the surface at the
+ * earth origin at rest. Motion about pivot_m (the ship's centre of motion,
+ * deck axes): surge, sway, heave (+ up) in m and roll, pitch (+ bow up),
+ * yaw in deg, each a sum of sinusoids or a time history from a CSV file. */
+typedef struct lgDeckDef {
+    double pivot_m[3];
+    int sinusoid_count[lg_deck_axes];
+    lgSinusoidDef sinusoids[lg_deck_axes][LG_MAX_SINUSOIDS];
+    char history_path[LG_PATH_MAX];  /* CSV t_s,heave_m,pitch_deg,roll_deg[,yaw_deg,surge_m,sway_m]; "" = none */
+} lgDeckDef;
+
+typedef enum lgObstacleShape { lg_obstacle_box = 0, lg_obstacle_bump = 1, lg_obstacle_ramp = 2, lg_obstacle_profile = 3 } lgObstacleShape;
+
+/* Convex obstacles on the surface (deck axes, x along the runway):
+ * box (a step): centre_m (x, y; resting on the surface) and size_m;
+ * bump: a cylinder across the runway, chord length_m along x, height_m above the surface, width_m;
+ * ramp: a wedge rising from x_m over length_m to height_m, then dropping (a step down);
+ * profile: a convex heights profile (x, h) points, extruded over width_m. */
+typedef struct lgObstacleDef {
+    lgObstacleShape shape;
+    char name[LG_NAME_MAX];
+    double x_m, y_m;                 /* reference position on the surface */
+    double length_m, width_m, height_m;
+    int profile_count;
+    double profile_x_m[LG_MAX_PROFILE_POINTS], profile_h_m[LG_MAX_PROFILE_POINTS];
+} lgObstacleDef;
+
+/* A stretch of runway with its own friction (dry, wet, ice). */
+typedef struct lgPatchDef {
+    double start_x_m, end_x_m;       /* along deck x */
+    double friction;
+} lgPatchDef;
+
+/* Brakes and anti-skid, acting on every gear that has a brake. */
+typedef struct lgBrakingDef {
+    lgScheduleDef pedal;             /* 0..1 against time */
+    bool anti_skid;
+    double target_slip;              /* slip ratio the anti-skid holds */
+    double gain_per_slip;            /* pressure fraction removed per unit slip error per second (integral gain) */
+    double release_slip;             /* above this slip, dump pressure at once (skid detected) */
+} lgBrakingDef;
+
+/* Nose-wheel steering command: angle (deg, + nose wheel to the right) against time. */
+typedef struct lgSteeringCommandDef {
+    lgScheduleDef angle_deg;
+} lgSteeringCommandDef;
+
+/* Arresting gear: the pendant across the deck at pendant_x_m (deck axes)
+ * catches the hook; the engine pulls back along the runout with a force
+ * rising linearly over rise_m to plateau_n, plus damping. */
+typedef struct lgArrestingDef {
+    bool present;
+    double pendant_x_m;
+    double pendant_height_m;         /* pendant above the deck */
+    double plateau_n;
+    double rise_m;
+    double damping_nspm;
+    double max_runout_m;
+} lgArrestingDef;
 
 /* A carriage constrained to vertical motion (drop test rig). */
 typedef struct lgDropTestDef {
@@ -174,6 +293,15 @@ typedef struct lgScenarioDef {
     lgInitialDef initial;
     lgEnvironmentDef environment;
     lgDropTestDef drop_test;
+    lgDeckDef deck;
+    int obstacle_count;
+    lgObstacleDef obstacles[LG_MAX_OBSTACLES];
+    int patch_count;
+    lgPatchDef patches[LG_MAX_PATCHES];
+    lgBrakingDef braking;
+    lgSteeringCommandDef steering;
+    lgArrestingDef arresting;
+    bool stop_when_stopped;          /* end the run (end_reason "stopped") once the airframe is at rest on its gear */
     bool stop_on_collapse;           /* true: a belly strike ends the run; false: recorded, the run goes on */
 } lgScenarioDef;
 

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "../laws/lg_oleo.h"
+#include "../geom/lg_obstacle.h"
 #include "../laws/lg_tyre.h"
 #include "lg_sim_internal.h"
 
@@ -135,9 +136,29 @@ static double wheel_bottom_z(lgVec3 c_w, lgVec3 axle_w, double r)
     return c_w.z + r * sqrt(fmax(1.0 - az * az, 0.0));
 }
 
+/* Axle at zero stroke, body axes: below the strut's end, behind the swivel
+ * axis by the castor trail. */
 static lgVec3 gear_axle_b(const lgGearDef *g, lgVec3 strut_dir)
 {
-    return lg_v3_add(lg_v3_from(g->hinge_m), lg_v3_scale(strut_dir, g->strut.length_m + g->extension_length_m));
+    lgVec3 swivel = lg_v3_add(lg_v3_from(g->hinge_m), lg_v3_scale(strut_dir, g->strut.length_m + g->extension_length_m));
+    double trail = g->steering.mode != lg_steer_fixed ? g->steering.trail_m : 0.0;
+    return lg_v3_sub(swivel, lg_v3(trail, 0, 0));
+}
+
+int lg_gear_bodies(const lgGear *g, dBodyID bodies[LG_GEAR_BODY_MAX], const char *names[LG_GEAR_BODY_MAX])
+{
+    const dBodyID all[LG_GEAR_BODY_MAX] = {g->strut, g->extension, g->fork, g->wheel, g->stay_lower, g->stay_upper};
+    static const char *const all_names[LG_GEAR_BODY_MAX] = {"strut", "extension", "fork", "wheel", "stay_lower", "stay_upper"};
+    int n = 0;
+    for (int k = 0; k < LG_GEAR_BODY_MAX; k++) {
+        if (!all[k])
+            continue;
+        bodies[n] = all[k];
+        if (names)
+            names[n] = all_names[k];
+        n++;
+    }
+    return n;
 }
 
 static int build_gear(lgSim *sim, lgGear *gear, const lgPose *pose, lgError *err)
@@ -184,6 +205,30 @@ static int build_gear(lgSim *sim, lgGear *gear, const lgPose *pose, lgError *err
     lgVec3 dw = pose_dir(pose, d);
     dJointSetSliderAxis(gear->slider, dw.x, dw.y, dw.z);
 
+    /* steerable or castoring gears: a fork on a swivel about the strut axis */
+    gear->axle_carrier = gear->extension;
+    lgVec3 swivel_b = lg_v3_add(strut_end, lg_v3_scale(d, g->extension_length_m));
+    if (g->steering.mode != lg_steer_fixed) {
+        const lgSteeringDef *st = &g->steering;
+        gear->fork = dBodyCreate(w);
+        set_axisymmetric_mass(gear->fork, st->fork_mass_kg, st->fork_inertia_kgm2, st->fork_inertia_kgm2, d);
+        lgVec3 c = pose_point(pose, lg_v3_sub(swivel_b, lg_v3(0.5 * st->trail_m, 0, 0)));
+        dBodySetPosition(gear->fork, c.x, c.y, c.z);
+        set_body_rotation(gear->fork, pose);
+        gear->swivel = make_hinge(w, gear->fork, gear->extension, pose_point(pose, swivel_b), dw);
+        double limit = st->max_angle_deg * M_PI / 180.0;
+        dJointSetHingeParam(gear->swivel, dParamLoStop, -limit);
+        dJointSetHingeParam(gear->swivel, dParamHiStop, limit);
+        if (st->mode == lg_steer_castoring) {
+            /* shimmy damper as an implicit velocity constraint: a motor with
+             * target rate 0 and CFM = 1/c acts as a damper of coefficient c */
+            dJointSetHingeParam(gear->swivel, dParamVel, 0.0);
+            dJointSetHingeParam(gear->swivel, dParamFMax, dInfinity);
+            dJointSetHingeParam(gear->swivel, dParamCFM, st->damping_nmsprad > 0.0 ? 1.0 / st->damping_nmsprad : 1e9);
+        }
+        gear->axle_carrier = gear->fork;
+    }
+
     /* wheel spinning on the axle */
     gear->wheel = dBodyCreate(w);
     set_axisymmetric_mass(gear->wheel, g->wheel.mass_kg, g->wheel.spin_inertia_kgm2, 0.5 * g->wheel.spin_inertia_kgm2,
@@ -191,8 +236,8 @@ static int build_gear(lgSim *sim, lgGear *gear, const lgPose *pose, lgError *err
     lgVec3 axle_w = pose_point(pose, axle);
     dBodySetPosition(gear->wheel, axle_w.x, axle_w.y, axle_w.z);
     set_body_rotation(gear->wheel, pose);
-    gear->axle = make_hinge(w, gear->wheel, gear->extension, axle_w, pose_dir(pose, axle_dir));
-    gear->unsprung_mass_kg = g->extension_mass_kg + g->wheel.mass_kg;
+    gear->axle = make_hinge(w, gear->wheel, gear->axle_carrier, axle_w, pose_dir(pose, axle_dir));
+    gear->unsprung_mass_kg = g->extension_mass_kg + g->wheel.mass_kg + (gear->fork ? g->steering.fork_mass_kg : 0.0);
 
     lgVec3 actuator_end_b;
     if (g->type == lg_gear_four_bar) {
@@ -254,15 +299,12 @@ static void set_initial_velocities(lgSim *sim, const lgPose *pose)
     const lgInitialDef *in = &sim->def.initial;
     lgVec3 v_cg = lg_v3(in->speed_mps, 0.0, in->sink_rate_mps);
     lgVec3 omega = pose_dir(pose, lg_v3(in->roll_rate_dps * DEG, in->pitch_rate_dps * DEG, in->yaw_rate_dps * DEG));
-    dBodyID bodies[6 * LG_MAX_GEARS + 1];
+    dBodyID bodies[LG_GEAR_BODY_MAX * LG_MAX_GEARS + 1];
     int count = 0;
     bodies[count++] = sim->airframe;
     for (int i = 0; i < sim->gear_count; i++) {
         lgGear *g = &sim->gears[i];
-        dBodyID list[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
-        for (int k = 0; k < 5; k++)
-            if (list[k])
-                bodies[count++] = list[k];
+        count += lg_gear_bodies(g, bodies + count, NULL);
     }
     for (int k = 0; k < count; k++) {
         lgVec3 r = lg_v3_sub(lg_v3_ode(dBodyGetPosition(bodies[k])), pose->p);
@@ -281,6 +323,31 @@ static void set_initial_velocities(lgSim *sim, const lgPose *pose)
     }
 }
 
+void lg_deck_update(lgSim *sim, double t_s)
+{
+    lgDeckPose *pose = &sim->deck_pose;
+    lg_deck_pose(&sim->def.deck, sim->deck_history.count > 0 ? &sim->deck_history : NULL, t_s, pose);
+    dMatrix3 m;
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++)
+            m[i * 4 + j] = pose->rotation[i * 3 + j];
+        m[i * 4 + 3] = 0.0;
+    }
+    /* a kinematic body: its pose is set, its velocities are what contacts see */
+    dBodySetPosition(sim->deck, pose->origin_m[0], pose->origin_m[1], pose->origin_m[2]);
+    dBodySetRotation(sim->deck, m);
+    dBodySetLinearVel(sim->deck, pose->velocity_mps[0], pose->velocity_mps[1], pose->velocity_mps[2]);
+    dBodySetAngularVel(sim->deck, pose->omega_radps[0], pose->omega_radps[1], pose->omega_radps[2]);
+    sim->surface_up_w = lg_body_to_world_dir(sim->deck, lg_v3(0, 0, -1));
+}
+
+lgVec3 lg_world_to_deck_point(const lgSim *sim, lgVec3 p_world)
+{
+    dVector3 r;
+    dBodyGetPosRelPoint(sim->deck, p_world.x, p_world.y, p_world.z, r);
+    return lg_v3_ode(r);
+}
+
 int lg_build_world(lgSim *sim, lgError *err)
 {
     const lgScenarioDef *sc = &sim->def;
@@ -296,7 +363,27 @@ int lg_build_world(lgSim *sim, lgError *err)
             if (strcmp(model->gears[i].name, sc->drop_test.gear) == 0)
                 first = i, end = i + 1;
     }
+    /* the landing surface: a kinematic body moved by the deck motion */
+    sim->deck = dBodyCreate(sim->world);
+    dBodySetKinematic(sim->deck);
+    lg_deck_update(sim, 0.0);
     lgPose pose = initial_pose(sc, first, end);
+    /* gear_height_m is above the deck where the airframe is at t = 0 */
+    {
+        lgVec3 n_down = lg_v3_scale(sim->surface_up_w, -1.0);
+        lgVec3 o = lg_v3_ode(dBodyGetPosition(sim->deck));
+        /* world z of the deck plane at the airframe's x, y */
+        double plane_z = o.z - (n_down.x * (pose.p.x - o.x) + n_down.y * (pose.p.y - o.y)) / n_down.z;
+        pose.p.z += plane_z;
+    }
+    for (int i = 0; i < sc->obstacle_count; i++) {
+        if (lg_obstacle_init(&sim->obstacles[i], &sc->obstacles[i]) != 0) {
+            snprintf(err->message, sizeof err->message, "%s: obstacles[%d] (%s): not a valid convex shape",
+                     sc->source_path, i, sc->obstacles[i].name);
+            return LG_BAD_INPUT;
+        }
+    }
+    sim->obstacle_count = sc->obstacle_count;
 
     sim->airframe = dBodyCreate(sim->world);
     dMass m;
@@ -328,16 +415,14 @@ int lg_build_world(lgSim *sim, lgError *err)
     sim->total_mass_kg = mass;
     for (int i = 0; i < sim->gear_count; i++) {
         lgGear *g = &sim->gears[i];
-        dBodyID list[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
-        for (int k = 0; k < 5; k++) {
-            if (!list[k])
-                continue;
+        dBodyID list[LG_GEAR_BODY_MAX];
+        int n = lg_gear_bodies(g, list, NULL);
+        for (int k = 0; k < n; k++) {
             dMass bm;
             dBodyGetMass(list[k], &bm);
             sim->total_mass_kg += bm.mass;
         }
     }
-    sim->surface_up_w = lg_v3(0, 0, -1);
     set_initial_velocities(sim, &pose);
     return LG_OK;
 }

@@ -3,7 +3,10 @@
  * its law and adds equal and opposite forces to the bodies it joins. */
 #include <math.h>
 
+#include "../laws/lg_arrest.h"
+#include "../laws/lg_brake.h"
 #include "../laws/lg_oleo.h"
+#include "../laws/lg_schedule.h"
 #include "../laws/lg_tyre.h"
 #include "lg_sim_internal.h"
 
@@ -25,52 +28,104 @@ static void oleo_apply(lgElement *e, lgSim *sim)
     add_force_at(gear->strut, lg_v3_scale(push, -1.0), axle);
 }
 
-/* Tyre against the surface plane z = 0 (upward normal surface_up_w). */
+/* Surface friction at a deck-axes position: the runway patch there, if any. */
+static double surface_friction_at(const lgSim *sim, double x_deck_m)
+{
+    for (int i = 0; i < sim->def.patch_count; i++) {
+        const lgPatchDef *p = &sim->def.patches[i];
+        if (x_deck_m >= p->start_x_m && x_deck_m < p->end_x_m)
+            return p->friction;
+    }
+    return sim->def.environment.surface_friction;
+}
+
+/* The tyre's contact with the surface: the deck plane (through the deck
+ * body's origin, normal its -z axis). Returns the radial deflection and
+ * fills the contact point and upward normal. */
+static double plane_contact(const lgSim *sim, lgVec3 centre, lgVec3 axle, double radius_m, lgVec3 *contact, lgVec3 *up)
+{
+    *up = sim->surface_up_w;
+    lgVec3 origin = lg_v3_ode(dBodyGetPosition(sim->deck));
+    lgVec3 down = lg_v3_scale(*up, -1.0);
+    lgVec3 radial = lg_v3_sub(down, lg_v3_scale(axle, lg_v3_dot(down, axle)));
+    double cos_camber = lg_v3_len(radial);
+    radial = lg_v3_unit(radial);
+    double centre_height = lg_v3_dot(lg_v3_sub(centre, origin), *up);
+    double radial_distance = cos_camber > 1e-6 ? centre_height / cos_camber : INFINITY;
+    *contact = lg_v3_add(centre, lg_v3_scale(radial, radial_distance));
+    return radius_m - radial_distance;
+}
+
+/* Runway obstacles (libccd MPR on convex shapes, in deck axes): where one
+ * penetrates the tyre deeper than the plane does, it is the contact, and
+ * its normal the direction of the tyre's normal force. */
+static void obstacle_contact(const lgSim *sim, lgVec3 centre, lgVec3 axle, const lgTyreDef *tyre, double *deflection,
+                             lgVec3 *contact, lgVec3 *up)
+{
+    if (sim->obstacle_count == 0)
+        return;
+    lgVec3 c_deck = lg_world_to_deck_point(sim, centre);
+    lgVec3 a_deck = lg_world_to_body_dir(sim->deck, axle);
+    lgWheelShape wheel = {{c_deck.x, c_deck.y, c_deck.z}, {a_deck.x, a_deck.y, a_deck.z}, tyre->radius_m, tyre->width_m};
+    for (int i = 0; i < sim->obstacle_count; i++) {
+        lgObstacleContact hit;
+        if (!lg_obstacle_contact(&sim->obstacles[i], &wheel, &hit) || hit.depth_m <= *deflection)
+            continue;
+        *deflection = hit.depth_m;
+        *contact = lg_body_point_world(sim->deck, lg_v3_from(hit.point_m));
+        *up = lg_body_to_world_dir(sim->deck, lg_v3_from(hit.normal));
+    }
+}
+
+/* Tyre: forces from the contact-point kinematics relative to the surface. */
 static void tyre_apply(lgElement *e, lgSim *sim)
 {
     lgGear *gear = &sim->gears[e->gear_index];
     const lgTyreDef *tyre = &gear->def->tyre;
     lgGearSensors *now = &gear->now;
-    lgVec3 up = sim->surface_up_w;
     lgVec3 centre = lg_v3_ode(dBodyGetPosition(gear->wheel));
     dVector3 axis_raw;
     dJointGetHingeAxis(gear->axle, axis_raw);
     lgVec3 axle = lg_v3_unit(lg_v3_ode(axis_raw));
-
-    /* the wheel plane's lowest direction and the radial distance to the surface */
-    lgVec3 down = lg_v3_scale(up, -1.0);
-    lgVec3 radial = lg_v3_sub(down, lg_v3_scale(axle, lg_v3_dot(down, axle)));
-    double cos_camber = lg_v3_len(radial);
-    radial = lg_v3_unit(radial);
-    double centre_height = lg_v3_dot(centre, up); /* plane through the origin */
-    double radial_distance = cos_camber > 1e-6 ? centre_height / cos_camber : INFINITY;
-    now->tyre_deflection_m = tyre->radius_m - radial_distance;
+    lgVec3 contact, up;
+    double deflection = plane_contact(sim, centre, axle, tyre->radius_m, &contact, &up);
+    obstacle_contact(sim, centre, axle, tyre, &deflection, &contact, &up);
+    now->tyre_deflection_m = deflection;
     now->tyre_normal_n = now->tyre_longitudinal_n = now->tyre_lateral_n = 0.0;
     now->slip_ratio = now->slip_angle_deg = 0.0;
     now->tyre_force_world_n[0] = now->tyre_force_world_n[1] = now->tyre_force_world_n[2] = 0.0;
-    if (now->tyre_deflection_m <= 0.0) {
-        gear->tyre_lateral_deflection_m = 0.0;
+    gear->kinematic_slip = 0.0;
+    if (deflection <= 0.0) {
+        gear->tyre_lateral_deflection_m = gear->tyre_longitudinal_deflection_m = 0.0;
         return;
     }
 
-    lgVec3 contact = lg_v3_add(centre, lg_v3_scale(radial, radial_distance));
     lgVec3 heading = lg_v3_unit(lg_v3_cross(up, axle));
     lgVec3 right = lg_v3_cross(heading, up);
-    lgVec3 v = lg_v3_ode(dBodyGetLinearVel(gear->wheel)); /* the surface is at rest */
+    /* wheel-centre velocity relative to the surface under the contact */
+    lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(gear->wheel)), lg_point_velocity(sim->deck, contact));
+    lgVec3 contact_deck = lg_world_to_body_dir(sim->deck, lg_v3_sub(contact, lg_v3_ode(dBodyGetPosition(sim->deck))));
     lgTyreInput in = {
-        .deflection_m = now->tyre_deflection_m,
+        .deflection_m = deflection,
         .deflection_rate_mps = -lg_v3_dot(v, up),
         .forward_speed_mps = lg_v3_dot(v, heading),
         .lateral_speed_mps = lg_v3_dot(v, right),
         .spin_radps = now->wheel_speed_radps,
-        .friction = sim->def.environment.surface_friction,
+        .friction = surface_friction_at(sim, contact_deck.x),
     };
-    lgTyreOutput out = lg_tyre_forces(tyre, &in);
-    /* Semi-implicit spin: the slip force evaluated at the end-of-step spin
-     * (linearised), so spin-up is stable at any step; I w' = -R Fx. */
-    double arm = radial_distance;
-    double k = out.dlong_dspin_nspr > 0.0 ? out.dlong_dspin_nspr : 0.0;
-    double fx = out.longitudinal_n / (1.0 + k * arm * sim->def.dt_s / gear->def->wheel.spin_inertia_kgm2);
+    lgTyreOutput out = lg_tyre_forces(tyre, &in); /* normal force, slip, rolling resistance */
+    if (out.normal_n <= 0.0) {
+        gear->tyre_lateral_deflection_m = gear->tyre_longitudinal_deflection_m = 0.0;
+        return;
+    }
+    /* longitudinal: transient slip; semi-implicit in the wheel's spin
+     * (linearised backward Euler on I w' = -R Fx), stable at any step */
+    double dfx_dspin;
+    double fx = lg_tyre_longitudinal_step(tyre, &gear->tyre_longitudinal_deflection_m, out.normal_n, in.friction,
+                                          in.forward_speed_mps, in.spin_radps, sim->def.dt_s, &dfx_dspin);
+    double arm = tyre->radius_m - deflection;
+    double k = dfx_dspin > 0.0 ? dfx_dspin : 0.0;
+    fx /= 1.0 + k * arm * sim->def.dt_s / gear->def->wheel.spin_inertia_kgm2;
     double fy = lg_tyre_lateral_step(tyre, &gear->tyre_lateral_deflection_m, out.normal_n, in.forward_speed_mps,
                                      in.lateral_speed_mps, lg_tyre_lateral_limit_n(in.friction, out.normal_n, fx),
                                      sim->def.dt_s);
@@ -80,12 +135,13 @@ static void tyre_apply(lgElement *e, lgSim *sim)
     /* rolling resistance: a moment on the wheel about its axle, reacted by the axle */
     lgVec3 moment = lg_v3_scale(axle, -out.rolling_moment_nm); /* + spin is about -axle */
     dBodyAddTorque(gear->wheel, moment.x, moment.y, moment.z);
-    dBodyAddTorque(gear->extension, -moment.x, -moment.y, -moment.z);
+    dBodyAddTorque(gear->axle_carrier, -moment.x, -moment.y, -moment.z);
 
     now->tyre_normal_n = out.normal_n;
     now->tyre_longitudinal_n = fx;
     now->tyre_lateral_n = fy;
     now->slip_ratio = out.slip_ratio;
+    gear->kinematic_slip = out.slip_ratio;
     now->slip_angle_deg = out.slip_angle_rad * 180.0 / M_PI;
     now->contact_world_m[0] = contact.x, now->contact_world_m[1] = contact.y, now->contact_world_m[2] = contact.z;
     now->tyre_force_world_n[0] = force.x, now->tyre_force_world_n[1] = force.y, now->tyre_force_world_n[2] = force.z;
@@ -141,14 +197,91 @@ static void airframe_loads_apply(lgElement *e, lgSim *sim)
     double t = sim->t_s;
     if (env->gust_duration_s > 0.0 && t >= env->gust_start_s && t < env->gust_start_s + env->gust_duration_s)
         dBodyAddRelTorque(body, env->gust_roll_moment_nm, 0.0, 0.0);
-    dBodyAddRelForce(body, sim->external_force_b[0], sim->external_force_b[1], sim->external_force_b[2]);
+    dBodyAddRelForce(body, sim->external_force_b[0], sim->external_force_b[1] + env->side_force_n,
+                     sim->external_force_b[2]);
     dBodyAddRelTorque(body, sim->external_moment_b[0], sim->external_moment_b[1], sim->external_moment_b[2]);
+}
+
+/* Brakes and anti-skid: pedal -> (anti-skid) -> pressure through the
+ * hydraulic lag -> torque, applied as the axle hinge's friction torque (an
+ * ODE motor with target rate 0 and torque limit M): it holds a wheel at
+ * rest without chatter and slips when the tyre drives it harder. */
+static void brakes_apply(lgElement *e, lgSim *sim)
+{
+    lgBrakeSystem *b = (lgBrakeSystem *)e;
+    const lgBrakingDef *cfg = &sim->def.braking;
+    double dt = sim->def.dt_s;
+    double pedal = lg_schedule_value(&cfg->pedal, sim->t_s);
+    /* the controller's reference: sensed wheel speeds only */
+    double speeds[LG_MAX_GEARS];
+    for (int i = 0; i < sim->gear_count; i++)
+        speeds[i] = sim->gears[i].now.wheel_speed_radps * sim->gears[i].def->tyre.radius_m;
+    double reference = lg_speed_reference_update(&b->reference, speeds, sim->gear_count, dt);
+    for (int i = 0; i < sim->gear_count; i++) {
+        lgGear *g = &sim->gears[i];
+        const lgBrakeDef *brake = &g->def->brake;
+        if (!brake->present)
+            continue;
+        double fraction = lg_antiskid_command(&g->antiskid, cfg, pedal, speeds[i], reference, dt);
+        g->brake_pressure_pa = lg_brake_pressure_step(g->brake_pressure_pa, fraction * brake->max_pressure_pa,
+                                                      brake->lag_s, dt);
+        dJointSetHingeParam(g->axle, dParamVel, 0.0);
+        dJointSetHingeParam(g->axle, dParamFMax, lg_brake_torque_nm(brake, g->brake_pressure_pa));
+    }
+}
+
+/* Nose-wheel steering: the swivel's motor drives toward the commanded angle
+ * at no more than the rate and torque limits (the swivel's stops hold the
+ * angle limit). */
+static const double k_steering_gain_per_s = 10.0;
+
+static void steering_apply(lgElement *e, lgSim *sim)
+{
+    lgGear *g = &sim->gears[e->gear_index];
+    const lgSteeringDef *st = &g->def->steering;
+    double cmd = lg_schedule_value(&sim->def.steering.angle_deg, sim->t_s);
+    cmd = fmax(-st->max_angle_deg, fmin(st->max_angle_deg, cmd));
+    double rate = k_steering_gain_per_s * (cmd - g->steer_angle_deg);
+    rate = fmax(-st->rate_dps, fmin(st->rate_dps, rate));
+    dJointSetHingeParam(g->swivel, dParamVel, rate * M_PI / 180.0);
+    dJointSetHingeParam(g->swivel, dParamFMax, st->torque_nm);
+}
+
+/* Tailhook and arresting gear: engagement when the hook point crosses the
+ * pendant line moving forward at or below the pendant's height (lg_arrest.h);
+ * then the engine's force along deck -x on the hook point. */
+static void hook_apply(lgElement *e, lgSim *sim)
+{
+    lgHookElement *h = (lgHookElement *)e;
+    const lgArrestingDef *a = &sim->def.arresting;
+    lgVec3 hook_w = lg_body_point_world(sim->airframe, lg_v3_from(sim->def.model.hook.point_m));
+    lgVec3 hook_d = lg_world_to_deck_point(sim, hook_w);
+    if (!h->engaged && sim->steps > 0 && h->prev_x_deck_m < a->pendant_x_m && hook_d.x >= a->pendant_x_m &&
+        -hook_d.z <= a->pendant_height_m) {
+        h->engaged = true;
+        h->engage_s = sim->t_s;
+    }
+    lgVec3 v_rel = lg_v3_sub(lg_point_velocity(sim->airframe, hook_w), lg_point_velocity(sim->deck, hook_w));
+    h->runout_rate_mps = lg_world_to_body_dir(sim->deck, v_rel).x;
+    h->prev_x_deck_m = hook_d.x;
+    h->force_n = 0.0;
+    if (!h->engaged)
+        return;
+    h->runout_m = hook_d.x - a->pendant_x_m;
+    h->force_n = lg_arrest_force_n(a, h->runout_m, h->runout_rate_mps);
+    lgVec3 f = lg_body_to_world_dir(sim->deck, lg_v3(-h->force_n, 0, 0));
+    add_force_at(sim->airframe, f, hook_w);
+    h->peak_force_n = fmax(h->peak_force_n, h->force_n);
+    h->max_runout_m = fmax(h->max_runout_m, h->runout_m);
 }
 
 static const lgElementClass k_oleo_class = {"oleo", oleo_apply};
 static const lgElementClass k_tyre_class = {"tyre", tyre_apply};
 static const lgElementClass k_actuator_class = {"actuator", actuator_apply};
 static const lgElementClass k_airframe_loads_class = {"airframe_loads", airframe_loads_apply};
+static const lgElementClass k_brakes_class = {"brakes", brakes_apply};
+static const lgElementClass k_steering_class = {"steering", steering_apply};
+static const lgElementClass k_hook_class = {"hook", hook_apply};
 
 void lg_elements_register(lgSim *sim)
 {
@@ -162,5 +295,18 @@ void lg_elements_register(lgSim *sim)
         sim->elements[sim->element_count++] = &sim->oleo_elements[i].base;
         sim->elements[sim->element_count++] = &sim->tyre_elements[i].base;
         sim->elements[sim->element_count++] = &sim->actuator_elements[i].base;
+        lg_antiskid_init(&sim->gears[i].antiskid);
+        if (sim->gears[i].def->steering.mode == lg_steer_steered) {
+            sim->steering_elements[i].base = (lgElement){&k_steering_class, i};
+            sim->elements[sim->element_count++] = &sim->steering_elements[i].base;
+        }
+    }
+    /* brakes run after the tyres have updated the wheel speeds they sense */
+    sim->brakes.base = (lgElement){&k_brakes_class, -1};
+    sim->brakes.reference.max_decel_mps2 = 0.8 * sim->def.environment.gravity_mps2;
+    sim->elements[sim->element_count++] = &sim->brakes.base;
+    if (sim->def.arresting.present && sim->def.model.hook.present) {
+        sim->hook.base = (lgElement){&k_hook_class, -1};
+        sim->elements[sim->element_count++] = &sim->hook.base;
     }
 }

@@ -57,12 +57,16 @@ void lg_sensors_update(lgSim *sim)
         dVector3 axis_raw;
         dJointGetHingeAxis(gear->axle, axis_raw);
         lgVec3 axis = lg_v3_unit(lg_v3_ode(axis_raw));
-        lgVec3 w_rel = lg_v3_sub(lg_v3_ode(dBodyGetAngularVel(gear->wheel)), lg_v3_ode(dBodyGetAngularVel(gear->extension)));
+        lgVec3 w_rel = lg_v3_sub(lg_v3_ode(dBodyGetAngularVel(gear->wheel)), lg_v3_ode(dBodyGetAngularVel(gear->axle_carrier)));
         now->wheel_speed_radps = -lg_v3_dot(w_rel, axis);
         /* lowest point of the unloaded tyre above the surface (z down) */
         double az = lg_v3_dot(axis, sim->surface_up_w);
-        now->wheel_height_m = lg_v3_dot(axle, sim->surface_up_w) - def->tyre.radius_m * sqrt(fmax(1.0 - az * az, 0.0));
-        now->sink_speed_mps = -lg_v3_dot(v_axle, sim->surface_up_w);
+        lgVec3 deck_origin = lg_v3_ode(dBodyGetPosition(sim->deck));
+        now->wheel_height_m = lg_v3_dot(lg_v3_sub(axle, deck_origin), sim->surface_up_w) -
+                              def->tyre.radius_m * sqrt(fmax(1.0 - az * az, 0.0));
+        lgVec3 v_deck = lg_point_velocity(sim->deck, axle);
+        now->sink_speed_mps = -lg_v3_dot(lg_v3_sub(v_axle, v_deck), sim->surface_up_w);
+        gear->steer_angle_deg = gear->swivel ? dJointGetHingeAngle(gear->swivel) * 180.0 / M_PI : 0.0;
     }
 }
 
@@ -155,8 +159,9 @@ int lg_check_valid_range(lgSim *sim, lgError *err)
     for (int i = 0; i < sim->gear_count; i++) {
         lgGear *g = &sim->gears[i];
         const lgGearDef *def = g->def;
-        dBodyID bodies[5] = {g->strut, g->extension, g->wheel, g->stay_lower, g->stay_upper};
-        for (int k = 0; k < 5; k++) {
+        dBodyID bodies[LG_GEAR_BODY_MAX];
+        int n = lg_gear_bodies(g, bodies, NULL);
+        for (int k = 0; k < n; k++) {
             if (!body_finite(bodies[k])) {
                 snprintf(name, sizeof name, "gears.%s", def->name);
                 return out_of_range(sim, err, name, "body state is not finite", NAN);

@@ -86,6 +86,14 @@ lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set
         free(sim);
         return NULL;
     }
+    if (sim->def.deck.history_path[0]) {
+        char msg[512];
+        if (lg_deck_history_load(sim->def.deck.history_path, &sim->deck_history, msg, sizeof msg) != 0) {
+            snprintf(err->message, sizeof err->message, "%s", msg);
+            free(sim);
+            return NULL;
+        }
+    }
     ode_acquire();
     if (lg_build_world(sim, err) != LG_OK) {
         lg_sim_destroy(sim);
@@ -107,6 +115,8 @@ lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set
     }
     lg_elements_register(sim);
     sim->end_reason = "duration";
+    sim->brake_start_s = sim->stop_s = -1.0;
+    sim->initial_position_w = lg_v3_ode(dBodyGetPosition(sim->airframe));
     sim->prev_vel_w = lg_v3_ode(dBodyGetLinearVel(sim->airframe));
     sim->prev_omega_b = lg_world_to_body_dir(sim->airframe, lg_v3_ode(dBodyGetAngularVel(sim->airframe)));
     double interval = sim->def.output_interval_s > 0.0 ? sim->def.output_interval_s : sim->def.dt_s;
@@ -127,6 +137,7 @@ void lg_sim_destroy(lgSim *sim)
         fclose(sim->timeseries_file);
     if (sim->states_file)
         fclose(sim->states_file);
+    lg_deck_history_free(&sim->deck_history);
     free(sim);
 }
 
@@ -154,6 +165,7 @@ static void check_belly_strike(lgSim *sim)
 
 static int step_once(lgSim *sim, lgError *err)
 {
+    lg_deck_update(sim, sim->t_s);
     lg_sensors_update(sim);
     for (int i = 0; i < sim->element_count; i++)
         sim->elements[i]->cls->apply(sim->elements[i], sim);
@@ -172,6 +184,10 @@ static int step_once(lgSim *sim, lgError *err)
     if (rc != LG_OK)
         return rc;
     check_belly_strike(sim);
+    if (sim->def.stop_when_stopped && sim->stop_s >= 0.0) {
+        sim->finished = true;
+        sim->end_reason = "stopped";
+    }
     if (sim->t_s >= sim->def.duration_s - 0.5 * sim->def.dt_s)
         sim->finished = true;
     return LG_OK;

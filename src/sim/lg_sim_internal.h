@@ -9,6 +9,9 @@
 
 #include <ode/ode.h>
 
+#include "../geom/lg_obstacle.h"
+#include "../laws/lg_brake.h"
+#include "../laws/lg_deck_motion.h"
 #include "../lgsim.h"
 #include "../model/lg_model.h"
 #include "../util/lg_vec.h"
@@ -70,8 +73,9 @@ typedef struct lgGearResults {
 
 typedef struct lgGear {
     const lgGearDef *def;
-    dBodyID strut, extension, wheel, stay_lower, stay_upper; /* stays 0 for single bar */
-    dJointID strut_hinge, slider, axle, stay_strut_hinge, knee_hinge, stay_airframe_hinge;
+    dBodyID strut, extension, fork, wheel, stay_lower, stay_upper; /* stays 0 for single bar, fork 0 unless steerable */
+    dJointID strut_hinge, slider, swivel, axle, stay_strut_hinge, knee_hinge, stay_airframe_hinge;
+    dBodyID axle_carrier;             /* the body the wheel spins on: fork or extension */
     dJointFeedback strut_hinge_feedback;
     /* body-axis geometry fixed at build time */
     lgVec3 hinge_b, strut_dir_b, fold_dir_b, fold_axis_b;
@@ -80,7 +84,13 @@ typedef struct lgGear {
     lgVec3 actuator_local;            /* that end in the linkage body's frame */
     double knee_offset_deg;           /* side stay off dead centre at build */
     double tyre_lateral_deflection_m; /* relaxation state of the tyre's lateral force */
+    double tyre_longitudinal_deflection_m; /* transient-slip state of the longitudinal force */
+    double brake_pressure_pa;         /* after the hydraulic lag */
+    double kinematic_slip;            /* (V - wR)/max(|V|, v_low), what the summary's slip band judges */
+    lgAntiSkidState antiskid;
+    double braked_time_s, in_band_time_s; /* braking with the wheel on the ground, and of it inside the slip band */
     double unsprung_mass_kg;
+    double steer_angle_deg;           /* swivel angle, + wheel heading to the right */
     lgGearSensors now;
     lgGearResults results;
 } lgGear;
@@ -90,6 +100,18 @@ typedef struct lgOleoElement { lgElement base; } lgOleoElement;
 typedef struct lgTyreElement { lgElement base; } lgTyreElement;
 typedef struct lgActuatorElement { lgElement base; } lgActuatorElement;
 typedef struct lgAirframeLoads { lgElement base; } lgAirframeLoads;
+typedef struct lgBrakeSystem { lgElement base; lgSpeedReference reference; } lgBrakeSystem;
+typedef struct lgSteeringElement { lgElement base; } lgSteeringElement;
+
+/* Tailhook and arresting gear state. */
+typedef struct lgHookElement {
+    lgElement base;
+    bool engaged;
+    double engage_s;
+    double prev_x_deck_m;   /* hook point along deck x, previous step */
+    double runout_m, runout_rate_mps, force_n;
+    double peak_force_n, max_runout_m;
+} lgHookElement;
 
 typedef struct lgSample {
     double *values;
@@ -100,16 +122,31 @@ struct lgSim {
     lgScenarioDef def;
     dWorldID world;
     dBodyID airframe;
+    dBodyID deck;              /* kinematic body carrying the landing surface */
     dJointID drop_rail;        /* drop test: the carriage's vertical slider to the world */
     double total_mass_kg;
     int gear_count;
     lgGear gears[LG_MAX_GEARS];
     int element_count;
-    lgElement *elements[4 * LG_MAX_GEARS + 2];
+    lgElement *elements[5 * LG_MAX_GEARS + 4];
     lgOleoElement oleo_elements[LG_MAX_GEARS];
     lgTyreElement tyre_elements[LG_MAX_GEARS];
     lgActuatorElement actuator_elements[LG_MAX_GEARS];
     lgAirframeLoads airframe_loads;
+    lgBrakeSystem brakes;
+    lgSteeringElement steering_elements[LG_MAX_GEARS];
+    lgHookElement hook;
+    /* the deck's motion and what stands on it */
+    lgDeckHistory deck_history;
+    lgDeckPose deck_pose;
+    int obstacle_count;
+    lgObstacle obstacles[LG_MAX_OBSTACLES];
+    /* rollout figures */
+    lgVec3 initial_position_w;
+    double distance_m;          /* ground distance travelled (deck axes, horizontal) */
+    double brake_start_s;       /* first time braking with a wheel on the ground, < 0 none yet */
+    double brake_start_distance_m;
+    double stop_s;              /* first time at rest after touchdown, < 0 none */
     /* surface: plane through origin with upward normal (world z down) */
     lgVec3 surface_up_w;
     double external_force_b[3], external_moment_b[3];
@@ -133,11 +170,19 @@ struct lgSim {
 };
 
 /* Builder (lg_build.c) */
+#define LG_GEAR_BODY_MAX 6
+/* A gear's bodies and their part names ("strut", "extension", ...); returns the count. */
+int lg_gear_bodies(const lgGear *gear, dBodyID bodies[LG_GEAR_BODY_MAX], const char *names[LG_GEAR_BODY_MAX]);
 int lg_build_world(lgSim *sim, lgError *err);
 void lg_destroy_world(lgSim *sim);
 
 /* Elements (lg_elements.c) */
 void lg_elements_register(lgSim *sim);
+
+/* Deck (lg_build.c): move the kinematic deck body to its pose at t. */
+void lg_deck_update(lgSim *sim, double t_s);
+/* Deck-axes position of a world point. */
+lgVec3 lg_world_to_deck_point(const lgSim *sim, lgVec3 p_world);
 
 /* Sensors (lg_sensors.c) */
 void lg_sensors_update(lgSim *sim);

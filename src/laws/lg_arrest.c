@@ -1,0 +1,13 @@
+/* lg_arrest.c - arresting-gear force; see lg_arrest.h for the engagement rule. */
+#include "lg_arrest.h"
+
+double lg_arrest_force_n(const lgArrestingDef *a, double runout_m, double runout_rate_mps)
+{
+    if (!(runout_m > 0.0))
+        return 0.0;
+    /* the purchase engine's pressure builds over the first rise_m of runout */
+    double ramp = (a->rise_m > 0.0 && runout_m < a->rise_m) ? runout_m / a->rise_m : 1.0;
+    /* damping only resists pay-out: the cable never pushes the aircraft forward */
+    double rate = runout_rate_mps > 0.0 ? runout_rate_mps : 0.0;
+    return a->plateau_n * ramp + a->damping_nspm * rate;
+}
