@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "lgsim.h"
+#include "lgstudy.h" /* sweep, size-actuator, collect */
 
 #define MAX_SETS 256
 
@@ -17,6 +18,11 @@ static void usage(FILE *to)
             "commands:\n"
             "  run     simulate one landing; writes DIR/timeseries.csv, DIR/summary.json,\n"
             "          DIR/states.csv and DIR/scene.json (DIR defaults to out/<scenario name>/)\n"
+            /* studies (src/study/) */
+            "  sweep          many runs of a scenario: --vary PATH=START:STOP:COUNT|v1,v2,... (full factorial)\n"
+            "                 or --samples N --seed S --disperse PATH=DIST (Monte Carlo); DIR/sweep.csv\n"
+            "  size-actuator  smallest actuator force of --gear NAME that holds in every scenario given\n"
+            "  collect        rebuild DIR/sweep.csv from case folders run elsewhere (GNU Parallel, Slurm)\n"
             "\n"
             "exit status: 0 success, 2 bad input (FILE:LINE: message), 3 the simulation left its valid range\n");
 }
@@ -107,6 +113,13 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "run") == 0)
         return cmd_run(argc - 2, argv + 2);
+    /* studies: src/study/, lgstudy.h */
+    if (strcmp(argv[1], "sweep") == 0)
+        return lg_study_main_sweep(argc - 2, argv + 2);
+    if (strcmp(argv[1], "size-actuator") == 0)
+        return lg_study_main_size_actuator(argc - 2, argv + 2);
+    if (strcmp(argv[1], "collect") == 0)
+        return lg_study_main_collect(argc - 2, argv + 2);
     fprintf(stderr, "lgsim: unknown command '%s'\n", argv[1]);
     usage(stderr);
     return LG_BAD_INPUT;

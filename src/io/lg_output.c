@@ -85,6 +85,18 @@ static void timeseries_row(lgSim *sim, FILE *f, lgPass pass)
     put_vec(f, pass, "airframe", wb, lg_v3_scale(w_b, RAD2DEG));
     put_vec(f, pass, "airframe", wd, lg_v3_scale(sim->omega_dot_b, RAD2DEG));
     put(f, pass, "airframe", "lift_n", sim->lift_n);
+    /* the deck: its motion and the vertical speed (+ up) of the deck point below the CG */
+    const lgDeckPose *dp = &sim->deck_pose;
+    lgVec3 below = lg_body_point_world(sim->deck, lg_v3(lg_world_to_deck_point(sim, x).x, lg_world_to_deck_point(sim, x).y, 0.0));
+    put(f, pass, "deck", "heave_m", dp->heave_m);
+    put(f, pass, "deck", "pitch_deg", dp->pitch_deg);
+    put(f, pass, "deck", "roll_deg", dp->roll_deg);
+    put(f, pass, "deck", "yaw_deg", dp->yaw_deg);
+    put(f, pass, "deck", "vertical_speed_mps", -lg_point_velocity(sim->deck, below).z);
+    if (sim->def.arresting.present) {
+        put(f, pass, "hook", "runout_m", sim->hook.engaged ? sim->hook.runout_m : 0.0);
+        put(f, pass, "hook", "force_n", sim->hook.force_n);
+    }
     for (int i = 0; i < sim->gear_count; i++) {
         const lgGear *g = &sim->gears[i];
         const lgGearSensors *s = &g->now;
@@ -106,6 +118,10 @@ static void timeseries_row(lgSim *sim, FILE *f, lgPass pass)
         put(f, pass, n, "wheel_speed_radps", s->wheel_speed_radps);
         put(f, pass, n, "actuator_force_n", s->actuator_force_n);
         put(f, pass, n, "actuator_length_m", s->actuator_length_m);
+        if (g->def->brake.present)
+            put(f, pass, n, "brake_pressure_pa", g->brake_pressure_pa);
+        if (g->swivel)
+            put(f, pass, n, "steer_angle_deg", g->steer_angle_deg);
     }
     fputc('\n', f);
 }
@@ -314,6 +330,23 @@ static int write_summary(const lgSim *sim, const char *path)
                 g.max_stroke_m, g.oleo_energy_j + g.tyre_energy_j, g.oleo_energy_j, g.tyre_energy_j, g.input_energy_j,
                 g.shock_absorber_efficiency);
     }
+    lgVec3 pos = lg_v3_ode(dBodyGetPosition(sim->airframe));
+    lgVec3 moved = lg_v3_sub(pos, sim->initial_position_w);
+    lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(sim->airframe)), lg_point_velocity(sim->deck, pos));
+    fprintf(f, "  \"distance_m\": %.9g,\n  \"stopping_distance_m\": ", sim->distance_m);
+    json_number_or_null(f, sim->brake_start_s >= 0.0, sim->distance_m - sim->brake_start_distance_m);
+    fprintf(f, ",\n  \"brake_start_s\": ");
+    json_number_or_null(f, sim->brake_start_s >= 0.0, sim->brake_start_s);
+    fprintf(f, ",\n  \"stop_s\": ");
+    json_number_or_null(f, sim->stop_s >= 0.0, sim->stop_s);
+    fprintf(f, ",\n  \"final_speed_mps\": %.9g,\n  \"displacement_m\": %.9g,\n  \"horizontal_displacement_m\": %.9g,\n",
+            lg_v3_len(v), lg_v3_len(moved), hypot(moved.x, moved.y));
+    if (sim->def.arresting.present) {
+        fprintf(f, "  \"hook\": {\"engaged\": %s, \"engage_s\": ", sim->hook.engaged ? "true" : "false");
+        json_number_or_null(f, sim->hook.engaged, sim->hook.engage_s);
+        fprintf(f, ", \"max_runout_m\": %.9g, \"peak_force_n\": %.9g},\n", sim->hook.max_runout_m,
+                sim->hook.peak_force_n);
+    }
     fprintf(f, "  \"gears\": {");
     for (int i = 0; i < sim->gear_count; i++) {
         const lgGear *g = &sim->gears[i];
@@ -332,6 +365,9 @@ static int write_summary(const lgSim *sim, const char *path)
                 r->oleo_energy_j, r->bearing_preload_n, r->max_tyre_deflection_m, g->knee_offset_deg,
                 r->collapsed ? "true" : "false");
         json_number_or_null(f, r->collapsed, r->collapse_s);
+        if (g->def->brake.present)
+            fprintf(f, ", \"braked_time_s\": %.9g, \"slip_in_band_fraction\": %.6g", g->braked_time_s,
+                    g->braked_time_s > 0.0 ? g->in_band_time_s / g->braked_time_s : 0.0);
         fprintf(f, "}");
     }
     fprintf(f, "\n  }\n}\n");

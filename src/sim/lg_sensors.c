@@ -5,6 +5,9 @@
 
 #include "lg_sim_internal.h"
 
+/* The airframe counts as stopped below this speed relative to the deck. */
+static const double k_at_rest_mps = 0.05;
+
 lgVec3 lg_v3_ode(const dReal *v) { return lg_v3(v[0], v[1], v[2]); }
 
 lgVec3 lg_body_to_world_dir(dBodyID body, lgVec3 v)
@@ -76,6 +79,27 @@ static void update_max(double *peak, double value)
         *peak = fabs(value);
 }
 
+/* Ground distance, braking start and the first moment at rest. */
+static void update_rollout(lgSim *sim)
+{
+    lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(sim->airframe)),
+                         lg_point_velocity(sim->deck, lg_v3_ode(dBodyGetPosition(sim->airframe))));
+    lgVec3 v_deck = lg_world_to_body_dir(sim->deck, v);
+    double ground_speed = hypot(v_deck.x, v_deck.y);
+    sim->distance_m += ground_speed * sim->def.dt_s;
+    bool on_ground = false, braking = false;
+    for (int i = 0; i < sim->gear_count; i++) {
+        on_ground |= sim->gears[i].now.tyre_normal_n > 0.0;
+        braking |= sim->gears[i].brake_pressure_pa > 0.0 && sim->gears[i].now.tyre_normal_n > 0.0;
+    }
+    if (braking && sim->brake_start_s < 0.0) {
+        sim->brake_start_s = sim->t_s;
+        sim->brake_start_distance_m = sim->distance_m;
+    }
+    if (on_ground && sim->stop_s < 0.0 && lg_v3_len(v) < k_at_rest_mps && sim->t_s > 0.5)
+        sim->stop_s = sim->t_s;
+}
+
 /* After each step: bearing loads from the joint feedback, peaks, energies. */
 void lg_results_update(lgSim *sim)
 {
@@ -132,7 +156,19 @@ void lg_results_update(lgSim *sim)
             res->collapsed = true;
             res->collapse_s = sim->t_s;
         }
+        /* braking: time braked on the ground, and of it with the slip in the band */
+        if (gear->def->brake.present && gear->brake_pressure_pa > 0.01 * gear->def->brake.max_pressure_pa &&
+            now->tyre_normal_n > 0.0 && fabs(now->wheel_speed_radps) * gear->def->tyre.radius_m > 0.0) {
+            lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(gear->wheel)), lg_point_velocity(sim->deck, lg_v3_ode(dBodyGetPosition(gear->wheel))));
+            if (lg_v3_len(v) > LG_ANTISKID_MIN_SPEED_MPS) { /* the band means nothing near rest */
+                gear->braked_time_s += dt;
+                double target = sim->def.braking.target_slip;
+                if (fabs(gear->kinematic_slip - target) <= LG_SLIP_BAND_HALF_WIDTH)
+                    gear->in_band_time_s += dt;
+            }
+        }
     }
+    update_rollout(sim);
 }
 
 static int out_of_range(lgSim *sim, lgError *err, const char *element, const char *what, double value)
@@ -156,6 +192,8 @@ int lg_check_valid_range(lgSim *sim, lgError *err)
     double speed = lg_v3_len(lg_v3_ode(dBodyGetLinearVel(sim->airframe)));
     if (speed > 400.0)
         return out_of_range(sim, err, "airframe", "speed above 400 m/s: the integration ran away", speed);
+    if (sim->hook.engaged && sim->hook.runout_m > sim->def.arresting.max_runout_m)
+        return out_of_range(sim, err, "arresting_gear", "runout beyond max_runout_m, m", sim->hook.runout_m);
     for (int i = 0; i < sim->gear_count; i++) {
         lgGear *g = &sim->gears[i];
         const lgGearDef *def = g->def;

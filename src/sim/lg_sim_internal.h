@@ -179,6 +179,9 @@ void lg_destroy_world(lgSim *sim);
 /* Elements (lg_elements.c) */
 void lg_elements_register(lgSim *sim);
 
+/* Slip-band half width around braking.target_slip for the summary's in-band time. */
+#define LG_SLIP_BAND_HALF_WIDTH 0.08
+
 /* Deck (lg_build.c): move the kinematic deck body to its pose at t. */
 void lg_deck_update(lgSim *sim, double t_s);
 /* Deck-axes position of a world point. */

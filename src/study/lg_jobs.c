@@ -1,0 +1,114 @@
+/* lg_jobs.c - a pool of worker processes: fork + exec of lgsim, at most N at
+ * once, exit statuses collected with waitpid, a progress line on a terminal. */
+#include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "lg_study_internal.h"
+#include "lgstudy.h"
+
+static char lgsim_path[LG_STUDY_PATH_MAX];
+
+void lg_study_set_lgsim_path(const char *path) { snprintf(lgsim_path, sizeof lgsim_path, "%s", path ? path : ""); }
+
+const char *lg_study_lgsim_path(void)
+{
+    if (!lgsim_path[0]) {
+        ssize_t n = readlink("/proc/self/exe", lgsim_path, sizeof lgsim_path - 1);
+        lgsim_path[n > 0 ? n : 0] = 0;
+        if (n <= 0)
+            snprintf(lgsim_path, sizeof lgsim_path, "lgsim"); /* from PATH */
+    } else if (lgsim_path[0] != '/') {
+        char abs[LG_STUDY_PATH_MAX];
+        if (lg_study_abspath(lgsim_path, abs, sizeof abs) == 0)
+            snprintf(lgsim_path, sizeof lgsim_path, "%s", abs);
+    }
+    return lgsim_path;
+}
+
+int lg_jobs_default_count(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    return n > 0 ? (int)n : 1;
+}
+
+/* Child: stdout to /dev/null (runs are --quiet), stderr to the job's file. */
+static pid_t start(const lgJob *job)
+{
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid != 0)
+        return pid;
+    int out = open("/dev/null", O_WRONLY);
+    int err = open(job->stderr_path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (out >= 0)
+        dup2(out, STDOUT_FILENO);
+    if (err >= 0)
+        dup2(err, STDERR_FILENO);
+    execvp(job->argv[0], job->argv);
+    fprintf(stderr, "cannot run %s: %s\n", job->argv[0], strerror(errno));
+    _exit(127);
+}
+
+static void progress(const char *label, int done, int total, double t0, bool last)
+{
+    double el = lg_study_now_s() - t0;
+    double eta = done > 0 ? el / done * (total - done) : 0.0;
+    fprintf(stderr, "\r%s: %d/%d cases, elapsed %.1f s, ETA %.1f s   %s", label, done, total, el, eta,
+            last ? "\n" : "");
+    fflush(stderr);
+}
+
+void lg_jobs_run(lgJob *jobs, int n, int max_jobs, const char *label)
+{
+    if (n <= 0)
+        return;
+    if (max_jobs < 1)
+        max_jobs = 1;
+    pid_t *pids = calloc((size_t)n, sizeof *pids);
+    if (!pids)
+        abort();
+    bool tty = label && isatty(STDERR_FILENO);
+    double t0 = lg_study_now_s();
+    int next = 0, running = 0, done = 0;
+    if (tty)
+        progress(label, 0, n, t0, false);
+    while (done < n) {
+        while (running < max_jobs && next < n) {
+            pid_t p = start(&jobs[next]);
+            if (p < 0) { /* no process: record and go on */
+                jobs[next].status = 127;
+                next++, done++;
+                continue;
+            }
+            pids[next++] = p;
+            running++;
+        }
+        if (running == 0)
+            continue;
+        int st;
+        pid_t p = waitpid(-1, &st, 0);
+        if (p < 0) {
+            if (errno == EINTR)
+                continue;
+            break; /* no children left: should not happen */
+        }
+        for (int i = 0; i < next; i++) {
+            if (pids[i] != p)
+                continue;
+            jobs[i].status = WIFEXITED(st) ? WEXITSTATUS(st) : WIFSIGNALED(st) ? 128 + WTERMSIG(st) : 127;
+            pids[i] = 0;
+            running--, done++;
+            if (tty)
+                progress(label, done, n, t0, done == n);
+            break;
+        }
+    }
+    free(pids);
+}

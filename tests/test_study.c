@@ -1,0 +1,387 @@
+/* test_study.c - sweeps, Monte Carlo, actuator sizing and the GNU Parallel
+ * round trip, through the lgsim binary (LGSIM_BIN, default ./build/lgsim),
+ * plus the pure pieces (value lists, PRNG, the summary.json reader).
+ * Run from the repository root. Runs use --set duration_s=1.5: the HL-20
+ * one-wheel collapse is decided by about 1.2 s. */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L
+#endif
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "lgstudy.h"
+#include "study/lg_study_internal.h"
+
+#define SCEN "scenarios/hl20_one_wheel_10kN.cfg"
+#define FORCE "model.gears.left_main.actuator.force_n"
+#define SHORT "--set duration_s=1.5 --jobs 2 --quiet"
+
+static char tmp[64];
+static char out[16384]; /* stdout of the last command */
+
+static const char *bin(void)
+{
+    const char *b = getenv("LGSIM_BIN");
+    return b && *b ? b : "./build/lgsim";
+}
+
+/* Run "lgsim ARGS" through the shell; stdout into out[]; returns the exit status. */
+static int lgsim(const char *fmt, ...)
+{
+    char args[4096], cmd[8192];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(args, sizeof args, fmt, ap);
+    va_end(ap);
+    snprintf(cmd, sizeof cmd, "%s %s", bin(), args);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    size_t n = fread(out, 1, sizeof out - 1, p);
+    out[n] = 0;
+    int st = pclose(p);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static char *text_of(const char *dir, const char *file)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    return lg_study_read_text(path);
+}
+
+/* Field col (0-based) of CSV line row (0 = header), unquoted fields only. */
+static void csv_field(const char *csv, int row, int col, char *field, size_t n)
+{
+    const char *p = csv;
+    for (int r = 0; r < row && p; r++)
+        p = strchr(p, '\n') ? strchr(p, '\n') + 1 : NULL;
+    assert_non_null(p);
+    for (int c = 0; c < col; c++) {
+        p = strpbrk(p, ",\n");
+        assert_true(p && *p == ',');
+        p++;
+    }
+    size_t len = strcspn(p, ",\n");
+    snprintf(field, n, "%.*s", (int)len, p);
+}
+
+static int csv_rows(const char *csv)
+{
+    int n = 0;
+    for (const char *p = csv; *p; p++)
+        n += *p == '\n';
+    return n - 1; /* without the header */
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(tmp, sizeof tmp, "/tmp/lgsim_study_XXXXXX");
+    return mkdtemp(tmp) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    return lg_study_rm_rf(tmp);
+}
+
+/* ---- pure pieces ---- */
+
+static void test_values(void **state)
+{
+    (void)state;
+    char **v, err[256];
+    int n;
+    assert_int_equal(lg_sweep_parse_values("1:2:3", &v, &n, err, sizeof err), 0);
+    assert_int_equal(n, 3);
+    assert_string_equal(v[0], "1");
+    assert_string_equal(v[1], "1.5");
+    assert_string_equal(v[2], "2");
+    lg_sweep_free_values(v, n);
+    assert_int_equal(lg_sweep_parse_values("10000, 2e4,asphalt", &v, &n, err, sizeof err), 0);
+    assert_int_equal(n, 3);
+    assert_string_equal(v[1], "2e4");
+    assert_string_equal(v[2], "asphalt");
+    lg_sweep_free_values(v, n);
+    assert_int_equal(lg_sweep_parse_values("1:2:0", &v, &n, err, sizeof err), -1);
+    assert_int_equal(lg_sweep_parse_values("1,,2", &v, &n, err, sizeof err), -1);
+}
+
+static void test_rng(void **state)
+{
+    (void)state;
+    lgRng a, b;
+    lg_rng_seed(&a, 42);
+    lg_rng_seed(&b, 42);
+    for (int i = 0; i < 100; i++)
+        assert_true(lg_rng_next(&a) == lg_rng_next(&b));
+    lg_rng_seed(&b, 43);
+    assert_true(lg_rng_next(&a) != lg_rng_next(&b));
+    lgDispersion d;
+    char err[256];
+    assert_int_equal(lg_dispersion_parse("normal:2:1:1.5:2.5", &d, err, sizeof err), 0);
+    double sum = 0;
+    for (int i = 0; i < 1000; i++) {
+        double x = lg_dispersion_draw(&d, &a);
+        assert_true(x >= 1.5 && x <= 2.5);
+        sum += x;
+    }
+    assert_true(sum / 1000 > 1.9 && sum / 1000 < 2.1);
+    assert_int_equal(lg_dispersion_parse("uniform:3:1", &d, err, sizeof err), -1);
+    assert_int_equal(lg_dispersion_parse("gauss:1:2", &d, err, sizeof err), -1);
+}
+
+static void test_json_reader(void **state)
+{
+    (void)state;
+    char path[128];
+    snprintf(path, sizeof path, "%s/s.json", tmp);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs("{\"scenario\": \"a \\\"b\\\"\", \"collapsed\": true, \"belly\": null, \"v\": [1, [2, \"]\"]],\n"
+          " \"gears\": {\"left_main\": {\"touchdown_s\": 0.1725, \"collapsed\": true},\n"
+          "            \"nose\": {\"touchdown_s\": null, \"collapsed\": false}}}\n",
+          f);
+    fclose(f);
+    lgJsonFlat j;
+    assert_int_equal(lg_json_flat_load(path, &j), 0);
+    assert_string_equal(lg_json_flat_get(&j, "scenario"), "a \"b\"");
+    assert_string_equal(lg_json_flat_get(&j, "v"), "[1, [2, \"]\"]]");
+    assert_string_equal(lg_json_flat_get(&j, "gears.left_main.touchdown_s"), "0.1725");
+    assert_string_equal(lg_json_flat_get(&j, "gears.nose.touchdown_s"), "null");
+    char names[4][64];
+    assert_int_equal(lg_summary_gears(&j, names, 4), 2);
+    assert_string_equal(names[1], "nose");
+    lg_json_flat_free(&j);
+}
+
+/* ---- sweeps through the binary ---- */
+
+static void test_factorial_and_resume(void **state)
+{
+    (void)state;
+    char dir[128], field[64];
+    snprintf(dir, sizeof dir, "%s/fact", tmp);
+    assert_int_equal(lgsim("sweep " SCEN " --vary " FORCE "=10000,20000 --vary initial.sink_rate_mps=1.5:2.5:3 "
+                           "--set duration_s=1.5 --jobs 2 --out %s",
+                           dir),
+                     0);
+    assert_non_null(strstr(out, "6 cases (6 run, 0 skipped"));
+    char *csv = text_of(dir, "sweep.csv");
+    assert_non_null(csv);
+    assert_int_equal(csv_rows(csv), 6);
+    csv_field(csv, 0, 2, field, sizeof field);
+    assert_string_equal(field, FORCE);
+    const char *force[6] = {"10000", "10000", "10000", "20000", "20000", "20000"};
+    const char *sink[6] = {"1.5", "2", "2.5", "1.5", "2", "2.5"};
+    for (int r = 1; r <= 6; r++) {
+        char id[32];
+        snprintf(id, sizeof id, "case_%04d", r - 1);
+        csv_field(csv, r, 0, field, sizeof field);
+        assert_string_equal(field, id);
+        csv_field(csv, r, 1, field, sizeof field);
+        assert_string_equal(field, "ok");
+        csv_field(csv, r, 2, field, sizeof field);
+        assert_string_equal(field, force[r - 1]);
+        csv_field(csv, r, 3, field, sizeof field);
+        assert_string_equal(field, sink[r - 1]);
+    }
+    csv_field(csv, 1, 5, field, sizeof field); /* 10 kN folds */
+    assert_string_equal(field, "true");
+
+    /* resume: only the case whose summary.json is gone runs again */
+    char path[256];
+    struct stat before, after;
+    snprintf(path, sizeof path, "%s/case_0000/summary.json", dir);
+    assert_int_equal(stat(path, &before), 0);
+    snprintf(path, sizeof path, "%s/case_0004/summary.json", dir);
+    assert_int_equal(remove(path), 0);
+    sleep(1); /* mtime granularity */
+    assert_int_equal(lgsim("sweep " SCEN " --vary " FORCE "=10000,20000 --vary initial.sink_rate_mps=1.5:2.5:3 "
+                           "--set duration_s=1.5 --jobs 2 --out %s",
+                           dir),
+                     0);
+    assert_non_null(strstr(out, "6 cases (1 run, 5 skipped"));
+    snprintf(path, sizeof path, "%s/case_0000/summary.json", dir);
+    assert_int_equal(stat(path, &after), 0);
+    assert_true(after.st_mtime == before.st_mtime);
+    char *again = text_of(dir, "sweep.csv");
+    assert_string_equal(again, csv); /* the same table, byte for byte */
+    free(again);
+    free(csv);
+
+    /* another study in the same folder is refused */
+    assert_int_equal(lgsim("sweep " SCEN " --vary dt_s=0.001 " SHORT " --out %s 2>/dev/null", dir), 2);
+}
+
+static void test_failed_case(void **state)
+{
+    (void)state;
+    char dir[128], field[256];
+    snprintf(dir, sizeof dir, "%s/fail", tmp);
+    assert_int_equal(lgsim("sweep " SCEN " --vary dt_s=0.0005,0.05 " SHORT " --out %s", dir), 0);
+    char *csv = text_of(dir, "sweep.csv");
+    assert_non_null(csv);
+    assert_int_equal(csv_rows(csv), 2);
+    csv_field(csv, 1, 1, field, sizeof field);
+    assert_string_equal(field, "ok");
+    csv_field(csv, 2, 1, field, sizeof field);
+    assert_string_equal(field, "failed");
+    assert_non_null(strstr(csv, "exit status 2: "));
+    assert_non_null(strstr(csv, "output_interval_s"));
+    free(csv);
+    char *failed = text_of(dir, "case_0001/failed.txt");
+    assert_non_null(failed);
+    assert_true(strncmp(failed, "exit status 2\n", 14) == 0);
+    free(failed);
+}
+
+static void test_montecarlo(void **state)
+{
+    (void)state;
+    char d1[128], d2[128], d3[128];
+    snprintf(d1, sizeof d1, "%s/mc1", tmp);
+    snprintf(d2, sizeof d2, "%s/mc2", tmp);
+    snprintf(d3, sizeof d3, "%s/mc3", tmp);
+    const char *mc = "sweep " SCEN " --samples 4 --disperse initial.sink_rate_mps=uniform:1.5:3 "
+                     "--disperse " FORCE "=normal:20000:5000:10000:40000 " SHORT;
+    assert_int_equal(lgsim("%s --seed 7 --out %s", mc, d1), 0);
+    assert_int_equal(lgsim("%s --seed 7 --out %s", mc, d2), 0);
+    assert_int_equal(lgsim("%s --seed 8 --out %s", mc, d3), 0);
+    char *t1 = text_of(d1, "sweep.csv"), *t2 = text_of(d2, "sweep.csv"), *t3 = text_of(d3, "sweep.csv");
+    assert_non_null(t1), assert_non_null(t2), assert_non_null(t3);
+    assert_int_equal(csv_rows(t1), 4);
+    assert_string_equal(t1, t2);
+    char a[64], b[64];
+    csv_field(t1, 1, 2, a, sizeof a);
+    csv_field(t3, 1, 2, b, sizeof b);
+    assert_string_not_equal(a, b);
+    double sink = atof(a);
+    assert_true(sink >= 1.5 && sink <= 3.0);
+    free(t1), free(t2), free(t3);
+    lgJsonFlat j;
+    char path[256];
+    snprintf(path, sizeof path, "%s/montecarlo.json", d1);
+    assert_int_equal(lg_json_flat_load(path, &j), 0);
+    double frac = atof(lg_json_flat_get(&j, "collapsed_fraction"));
+    assert_true(frac >= 0 && frac <= 1);
+    assert_string_equal(lg_json_flat_get(&j, "finished"), "4");
+    lg_json_flat_free(&j);
+}
+
+/* ---- sizing ---- */
+
+/* The left main's collapsed flag in a run at force_n. */
+static int folds_at(double force_n)
+{
+    char dir[128], path[256];
+    snprintf(dir, sizeof dir, "%s/check", tmp);
+    assert_int_equal(lgsim("run " SCEN " --out %s --set " FORCE "=%.10g --set duration_s=1.5 --quiet", dir, force_n), 0);
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    lgJsonFlat j;
+    assert_int_equal(lg_json_flat_load(path, &j), 0);
+    int c = strcmp(lg_json_flat_get(&j, "gears.left_main.collapsed"), "true") == 0;
+    lg_json_flat_free(&j);
+    return c;
+}
+
+static void test_sizing(void **state)
+{
+    (void)state;
+    char dir[128], path[256];
+    snprintf(dir, sizeof dir, "%s/size", tmp);
+    assert_int_equal(lgsim("size-actuator " SCEN " --gear left_main --range 10000:100000 --tol 2000 --margin 1.5 "
+                           SHORT " --out %s",
+                           dir),
+                     0);
+    snprintf(path, sizeof path, "%s/sizing.json", dir);
+    lgJsonFlat j;
+    assert_int_equal(lg_json_flat_load(path, &j), 0);
+    double force = atof(lg_json_flat_get(&j, "force_n")), tol = atof(lg_json_flat_get(&j, "tolerance_n"));
+    double sized = atof(lg_json_flat_get(&j, "sized_force_n"));
+    double hold, fold;
+    assert_int_equal(sscanf(lg_json_flat_get(&j, "bracket_n"), "[%lf, %lf]", &hold, &fold), 2);
+    assert_string_equal(lg_json_flat_get(&j, "governing_scenario"), "hl20_one_wheel_10kN");
+    lg_json_flat_free(&j);
+    assert_true(force > 10000 && force < 100000);
+    assert_true(tol == 2000);
+    assert_true(hold == force && fold < hold && hold - fold <= tol);
+    assert_true(sized > 1.499 * force && sized < 1.501 * force);
+    /* the check: force + tol holds, force - tol folds */
+    assert_false(folds_at(force + tol));
+    assert_true(folds_at(force - tol));
+    char *trials = text_of(dir, "sizing_trials.csv");
+    assert_non_null(trials);
+    assert_non_null(strstr(trials, "trial,force_n,hl20_one_wheel_10kN.max_strut_angle_deg"));
+    free(trials);
+    snprintf(path, sizeof path, "%s/sizing.png", dir);
+    assert_true(lg_study_exists(path));
+}
+
+static void test_sizing_bad_bracket(void **state)
+{
+    (void)state;
+    char dir[128];
+    snprintf(dir, sizeof dir, "%s/size_bad", tmp);
+    /* 50 kN holds: it cannot be the folding end */
+    assert_int_equal(lgsim("size-actuator " SCEN " --gear left_main --range 50000:100000 " SHORT " --out %s 2>/dev/null", dir), 2);
+}
+
+/* ---- GNU Parallel round trip ---- */
+
+static void test_parallel_roundtrip(void **state)
+{
+    (void)state;
+    if (system("command -v parallel >/dev/null 2>&1") != 0) {
+        print_message("SKIPPED: GNU Parallel is not installed (apt-get install -y parallel)\n");
+        skip();
+    }
+    char d1[128], d2[128], cmd[512];
+    snprintf(d1, sizeof d1, "%s/emit", tmp);
+    snprintf(d2, sizeof d2, "%s/local", tmp);
+    const char *args = "sweep " SCEN " --vary " FORCE "=10000,20000 --vary dt_s=0.0005,0.05 " SHORT;
+    assert_int_equal(lgsim("%s --emit --out %s", args, d1), 0);
+    char *cmds = text_of(d1, "commands.txt");
+    assert_non_null(cmds);
+    assert_int_equal(csv_rows(cmds) + 1, 4); /* one line per case */
+    free(cmds);
+    /* two of the four cases fail on purpose (dt_s = 0.05 is refused): parallel exits 2 */
+    snprintf(cmd, sizeof cmd, "parallel --will-cite -j 2 < %s/commands.txt", d1);
+    int st = system(cmd);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 2);
+    assert_int_equal(lgsim("collect %s", d1), 0);
+    assert_non_null(strstr(out, "2 ok, 2 failed, 0 pending"));
+    assert_int_equal(lgsim("%s --out %s", args, d2), 0);
+    char *t1 = text_of(d1, "sweep.csv"), *t2 = text_of(d2, "sweep.csv");
+    assert_non_null(t1), assert_non_null(t2);
+    assert_string_equal(t1, t2);
+    free(t1), free(t2);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_values),
+        cmocka_unit_test(test_rng),
+        cmocka_unit_test(test_json_reader),
+        cmocka_unit_test(test_factorial_and_resume),
+        cmocka_unit_test(test_failed_case),
+        cmocka_unit_test(test_montecarlo),
+        cmocka_unit_test(test_sizing),
+        cmocka_unit_test(test_sizing_bad_bracket),
+        cmocka_unit_test(test_parallel_roundtrip),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
