@@ -40,14 +40,19 @@ double lg_antiskid_command(lgAntiSkidState *st, const lgBrakingDef *cfg, double 
     }
     double vref = reference_speed_mps;
     double slip = (vref - wheel_speed_mps) / fmax(vref, LG_ANTISKID_SLIP_SPEED_MPS);
-    double limit = st->pressure_fraction_limit + cfg->gain_per_slip * (cfg->target_slip - slip) * dt_s;
     if (slip > cfg->release_slip) {
+        /* skid: the wheel is past the friction peak and heading for lock-up,
+         * faster than the integrator can follow. Cut the limit once per skid
+         * (dt-independent) and release fully until the wheel spins back up;
+         * the integrator holds meanwhile so it does not wind down to zero. */
         if (!st->skid)
-            limit *= LG_ANTISKID_DUMP_FACTOR; /* one dump per skid: dt-independent */
+            st->pressure_fraction_limit *= LG_ANTISKID_DUMP_FACTOR;
         st->skid = true;
-    } else if (slip < cfg->target_slip) {
-        st->skid = false; /* wheel has spun back up: rearm the dump */
+        return 0.0;
     }
+    if (slip < cfg->target_slip)
+        st->skid = false; /* spun back up below the target: rearm the dump */
+    double limit = st->pressure_fraction_limit + cfg->gain_per_slip * (cfg->target_slip - slip) * dt_s;
     st->pressure_fraction_limit = clamp(limit, 0.0, 1.0);
     return fmin(pedal, st->pressure_fraction_limit);
 }

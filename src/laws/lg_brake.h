@@ -49,15 +49,17 @@ void lg_antiskid_init(lgAntiSkidState *st);
 /* Constant-slip anti-skid. Returns the commanded pressure fraction, 0..pedal
  * (pedal clamped to 0..1). With cfg->anti_skid false, or a reference speed
  * below LG_ANTISKID_MIN_SPEED_MPS, the command is the pedal. Otherwise:
- *   s      = (Vref - wR) / max(Vref, 1 m/s)                 (estimated slip)
- *   limit += gain_per_slip * (target_slip - s) * dt, clamped to 0..1
- *   s > release_slip and not already in a skid: limit *= 0.5 (pressure dump)
- *   command = min(pedal, limit).
- * The integral action lowers the pressure while the wheel slips more than
- * the target and restores it while it slips less; the dump catches a wheel
- * heading for lock-up faster than the integrator could. The limit
- * integrates whatever the pedal is; the clamp at 1 keeps it from winding up
- * while the pedal is below it. */
+ *   s = (Vref - wR) / max(Vref, 1 m/s)                      (estimated slip)
+ *   s > release_slip (skid): on entry limit *= 0.5; command 0 (pressure
+ *       dumped) until the wheel spins back up; the limit is held meanwhile
+ *   else: limit += gain_per_slip * (target_slip - s) * dt, clamped to 0..1,
+ *       command = min(pedal, limit).
+ * The skid flag, set on a skid, clears once s < target_slip (hysteresis:
+ * one dump per skid). The integral action lowers the pressure while the
+ * wheel slips more than the target and restores it while it slips less.
+ * Tuning: with a pressure lag of 0.02..0.1 s, gain_per_slip 5..10 /s holds
+ * the slip near the target; much higher gains limit-cycle through skids
+ * (see tests/test_brake.c, quarter-car). */
 double lg_antiskid_command(lgAntiSkidState *st, const lgBrakingDef *cfg, double pedal, double wheel_speed_mps,
                            double reference_speed_mps, double dt_s);
 

@@ -18,6 +18,7 @@ static const char *const col_names[col_count] = {"t_s",     "heave_m", "pitch_de
                                                  "yaw_deg", "surge_m", "sway_m"};
 static const int col_required = 4; /* the first four names */
 
+static void set_err(char *err, size_t errlen, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 static void set_err(char *err, size_t errlen, const char *fmt, ...)
 {
     if (!err || errlen == 0)
