@@ -416,8 +416,11 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     glEnableClientState(GL_COLOR_ARRAY);
     draw_casters(g, s, f, true);
-    if (o->force_arrows)
+    if (o->force_arrows) {   /* on top of everything: the arrow starts inside the tyre */
+        glDisable(GL_DEPTH_TEST);
         draw_arrows(g, s, f, o->arrow_m_per_n);
+        glEnable(GL_DEPTH_TEST);
+    }
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);

@@ -113,7 +113,7 @@ static void draw_panel(cairo_t *cr, const Panel *p, double X, double Y, double W
     cairo_rectangle(cr, px, py, pw, ph);
     cairo_fill(cr);
     cairo_set_font_size(cr, 17);
-    char buf[64];
+    char buf[200];
     /* grid, ticks and labels */
     cairo_set_line_width(cr, 1);
     for (double v = lo; v <= hi + ys * 1e-6; v += ys) {
@@ -184,9 +184,24 @@ static void draw_panel(cairo_t *cr, const Panel *p, double X, double Y, double W
         cairo_text_extents(cr, p->s[i].label, &e);
         lw = fmax(lw, e.x_advance);
     }
-    double lx = px + pw - lw - 64, ly = py + 10, lh = 22;
+    double lh = 22, bw = lw + 54, bh = p->ns * lh + 10;
+    /* legend in the corner that covers the fewest data points */
+    double cx[4] = { px + pw - bw - 10, px + pw - bw - 10, px + 10, px + 10 };
+    double cy[4] = { py + 10, py + ph - bh - 10, py + 10, py + ph - bh - 10 };
+    int best = 0;
+    long hits[4] = { 0, 0, 0, 0 };
+    for (int i = 0; i < p->ns; i++)
+        for (int r = 0; r < p->s[i].csv->nrows; r++) {
+            double t = lg_csv_at(p->s[i].csv, r, 0), v = lg_csv_at(p->s[i].csv, r, p->s[i].col) * p->scale;
+            double x = px + (t - t0) / (t1 - t0) * pw, y = py + ph - (v - lo) / (hi - lo) * ph;
+            for (int k = 0; k < 4; k++)
+                hits[k] += x >= cx[k] && x <= cx[k] + bw && y >= cy[k] && y <= cy[k] + bh;
+        }
+    for (int k = 1; k < 4; k++)
+        if (hits[k] < hits[best]) best = k;
+    double lx = cx[best], ly = cy[best];
     cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-    cairo_rectangle(cr, lx, ly, lw + 54, p->ns * lh + 10);
+    cairo_rectangle(cr, lx, ly, bw, bh);
     cairo_fill_preserve(cr);
     cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
     cairo_set_line_width(cr, 1);
@@ -232,7 +247,6 @@ static int write_figure(const char *path, const char *title, const Panel *p, int
 /* Title: scenario name from scene.json, else the directory name. */
 static void run_title(const char *run_dir, char *title, size_t n)
 {
-    lgrScene sc;
     char path[4096];
     snprintf(path, sizeof path, "%s/scene.json", run_dir);
     char *text = lgr_read_file(path, NULL);
@@ -240,7 +254,6 @@ static void run_title(const char *run_dir, char *title, size_t n)
     free(text);
     const char *sc_name = lg_json_string_or(root, "scenario", NULL);
     const char *model = lg_json_string_or(root, "model", NULL);
-    (void)sc;
     if (sc_name) {
         snprintf(title, n, "%s%s%s", sc_name, model ? " - " : "", model ? model : "");
     } else {
@@ -429,8 +442,11 @@ int lg_plot_channels(const char *run_dir, const char *const *channels, int n,
                 if (unique) lgr_gear_colour(p[k].s[a].label, a, p[k].s[a].rgb);
                 else memcpy(p[k].s[a].rgb, pal[a % 6], sizeof pal[0]);
             }
-            if (p[k].ns > 1)
-                snprintf(p[k].title, sizeof p[k].title, "%s", p[k].unit[0] ? "" : "value");
+            /* displayed unit from the largest value of all the panel's series */
+            double mx = 0;
+            for (int a = 0; a < p[k].ns; a++)
+                mx = fmax(mx, col_maxabs(p[k].s[a].csv, p[k].s[a].col));
+            unit_of(p[k].s[0].label, p[k].unit, sizeof p[k].unit, &p[k].scale, mx);
             if (p[k].ns > 1 && p[k].unit[0]) {
                 /* a shared panel is titled by its quantity's unit */
                 const char *name = strcmp(p[k].unit, "kN") == 0 || strcmp(p[k].unit, "N") == 0 ? "Force"

@@ -26,17 +26,14 @@ char *lgr_read_file(const char *path, size_t *len)
     size_t cap = 65536, n = 0;
     char *buf = malloc(cap);
     while (buf) {
-        size_t got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
+        n += fread(buf + n, 1, cap - n - 1, f);
         if (n + 1 < cap)
-            break;
-        cap *= 2;
-        char *nb = realloc(buf, cap);
-        if (!nb) {
+            break;   /* short read: end of file (or an error) */
+        char *nb = realloc(buf, cap * 2);
+        if (!nb)
             free(buf);
-            buf = NULL;
-        }
         buf = nb;
+        cap *= 2;
     }
     fclose(f);
     if (!buf)

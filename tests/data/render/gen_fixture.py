@@ -79,7 +79,7 @@ for i in range(n_rows):
     put("airframe", P, qa)
     ts = {"t_s": t, "airframe.height_m": -cg_z}
     for g, (gx, gy, gz, r) in gears.items():
-        s = stroke * (0.8 if g == "nose" else 1.0)
+        s = stroke * {"left_main": 1.0, "right_main": 0.9, "nose": 0.8}[g]
         put(g + ".strut", world((gx, gy, gz + 0.4)), qa)
         put(g + ".extension", world((gx, gy, gz + wheel_z0 - s - 0.35)), qa)
         put(g + ".stay_upper", world((gx + 0.3, gy, gz + 0.5)), qa)

@@ -1,0 +1,321 @@
+/* test_render.c - off-screen frames from the synthetic fixture run
+ * tests/data/render/hl20_synth (written by gen_fixture.py). Run from the
+ * repository root. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <png.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <cmocka.h>
+#include <cairo.h>
+
+#include "../render/lg_render.h"
+#include "../render/lg_render_internal.h"
+
+#define FIXTURE "tests/data/render/hl20_synth"
+#define W 640
+#define H 360
+
+static char tmp_root[] = "/tmp/lg_test_render_XXXXXX";
+
+static char *slurp(const char *path, size_t *len)
+{
+    return lgr_read_file(path, len);
+}
+
+static void write_text(const char *path, const char *text, size_t len)
+{
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(text, 1, len, f), len);
+    fclose(f);
+}
+
+/* Copies the fixture into tmp_root/name; with no_wheel the left main wheel's
+ * shape is blanked so the renderer skips it (the reference background). */
+static void make_run(const char *name, bool no_wheel, char *dir, size_t n)
+{
+    snprintf(dir, n, "%s/%s", tmp_root, name);
+    assert_int_equal(lgr_mkdirs(dir), 0);
+    static const char *files[] = { "scene.json", "states.csv", "timeseries.csv" };
+    for (int i = 0; i < 3; i++) {
+        char src[512], dst[512];
+        size_t len;
+        snprintf(src, sizeof src, FIXTURE "/%s", files[i]);
+        snprintf(dst, sizeof dst, "%s/%s", dir, files[i]);
+        char *text = slurp(src, &len);
+        assert_non_null(text);
+        if (no_wheel && i == 0) {
+            char *p = strstr(text, "\"left_main.wheel\"");
+            assert_non_null(p);
+            char *q = strstr(p, "\"shape\": \"wheel\"");
+            assert_non_null(q);
+            memcpy(q + 9, "\"none\" ", 7);   /* same length, unknown shapes are not drawn */
+        }
+        write_text(dst, text, len);
+        free(text);
+    }
+}
+
+typedef struct Image { int w, h; unsigned char *rgb; } Image;
+
+static Image read_png(const char *path)
+{
+    png_image im;
+    memset(&im, 0, sizeof im);
+    im.version = PNG_IMAGE_VERSION;
+    Image out = { 0, 0, NULL };
+    if (!png_image_begin_read_from_file(&im, path))
+        return out;
+    im.format = PNG_FORMAT_RGB;
+    out.rgb = malloc(PNG_IMAGE_SIZE(im));
+    if (!out.rgb || !png_image_finish_read(&im, NULL, out.rgb, 0, NULL)) {
+        free(out.rgb);
+        out.rgb = NULL;
+        return out;
+    }
+    out.w = (int)im.width;
+    out.h = (int)im.height;
+    return out;
+}
+
+static void render(const char *dir, const char *camera, bool overlay, int frames)
+{
+    lgRenderOptions o;
+    lg_render_default_options(&o);
+    o.width_px = W;
+    o.height_px = H;
+    o.camera = camera;
+    o.overlay = overlay;
+    o.max_frames = frames;
+    char err[512] = "";
+    int rc = lg_render_run(dir, &o, err, sizeof err);
+    if (rc != 0)
+        fail_msg("lg_render_run: %s", err);
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    unsetenv("DISPLAY");   /* OSMesa needs no display */
+    return mkdtemp(tmp_root) ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp_root);
+    cairo_debug_reset_static_data();   /* drop cairo's font caches so valgrind shows only real leaks */
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static void test_frame_size_and_not_blank(void **state)
+{
+    (void)state;
+    char dir[512], png[640];
+    make_run("basic", false, dir, sizeof dir);
+    render(dir, "side,chase", true, 2);
+    for (int c = 0; c < 2; c++) {
+        snprintf(png, sizeof png, "%s/frames/%s/frame_00001.png", dir, c ? "chase" : "side");
+        Image im = read_png(png);
+        assert_non_null(im.rgb);
+        assert_int_equal(im.w, W);
+        assert_int_equal(im.h, H);
+        double sum = 0, sum2 = 0;
+        size_t n = (size_t)W * H * 3;
+        for (size_t i = 0; i < n; i++) {
+            sum += im.rgb[i];
+            sum2 += (double)im.rgb[i] * im.rgb[i];
+        }
+        double var = sum2 / n - (sum / n) * (sum / n);
+        assert_true(var > 200.0);   /* a blank frame has ~0 */
+        free(im.rgb);
+    }
+    snprintf(png, sizeof png, "%s/frames/side/frame_00002.png", dir);
+    assert_int_not_equal(access(png, F_OK), 0);   /* max_frames respected */
+}
+
+/* The left main wheel must be where the side camera projects it: compare the
+ * frame with one rendered without that wheel. */
+static void test_side_camera_shows_wheel(void **state)
+{
+    (void)state;
+    char with[512], without[512], png[640];
+    make_run("wheel", false, with, sizeof with);
+    make_run("nowheel", true, without, sizeof without);
+    render(with, "side", false, 1);
+    render(without, "side", false, 1);
+
+    /* expected pixel position with the renderer's own camera math */
+    lgrScene sc;
+    char err[256];
+    assert_int_equal(lgr_scene_load(with, &sc, err, sizeof err), 0);
+    lgrFrame fr;
+    assert_int_equal(lgr_frame_alloc(&sc, &fr), 0);
+    lgr_frame_sample(&sc, lg_csv_at(sc.states, 0, 0), &fr);
+    lgrCamera cam;
+    assert_int_equal(lgr_camera_setup(&sc, &fr, "side", W, H, 0, &cam, err, sizeof err), 0);
+    int gi = lgr_gear_index(&sc, "left_main");
+    assert_true(gi >= 0);
+    int wb = sc.gears[gi].wheel_body;
+    assert_true(wb >= 0);
+    double c[3], top[3], cx, cy, tx, ty;
+    memcpy(c, fr.pose[wb].p, sizeof c);
+    memcpy(top, c, sizeof top);
+    top[2] -= sc.bodies[wb].radius_m;
+    assert_true(lgr_camera_project(&cam, c, &cx, &cy));
+    assert_true(lgr_camera_project(&cam, top, &tx, &ty));
+    double r_px = fabs(cy - ty);
+    assert_true(r_px > 4);
+    assert_true(cx > r_px && cx < W - r_px && cy > r_px && cy < H - r_px);
+
+    snprintf(png, sizeof png, "%s/frames/side/frame_00000.png", with);
+    Image a = read_png(png);
+    snprintf(png, sizeof png, "%s/frames/side/frame_00000.png", without);
+    Image b = read_png(png);
+    assert_non_null(a.rgb);
+    assert_non_null(b.rgb);
+    /* inside half the projected radius: the wheel changes most pixels */
+    int half = (int)(0.5 * r_px), changed = 0, total = 0;
+    for (int y = (int)cy - half; y <= (int)cy + half; y++)
+        for (int x = (int)cx - half; x <= (int)cx + half; x++) {
+            const unsigned char *pa = a.rgb + ((size_t)y * W + x) * 3, *pb = b.rgb + ((size_t)y * W + x) * 3;
+            int d = abs(pa[0] - pb[0]) + abs(pa[1] - pb[1]) + abs(pa[2] - pb[2]);
+            changed += d > 30;
+            total++;
+        }
+    assert_true(changed > total * 6 / 10);
+    /* the sky in the top corner is untouched */
+    int sky_diff = 0;
+    for (int y = 2; y < 20; y++)
+        for (int x = W - 30; x < W - 2; x++)
+            for (int k = 0; k < 3; k++)
+                sky_diff = fmax(sky_diff, abs(a.rgb[((size_t)y * W + x) * 3 + k] - b.rgb[((size_t)y * W + x) * 3 + k]));
+    assert_true(sky_diff <= 2);
+    free(a.rgb);
+    free(b.rgb);
+    lgr_frame_free(&fr);
+    lgr_scene_free(&sc);
+}
+
+static void test_deterministic(void **state)
+{
+    (void)state;
+    char d1[512], d2[512], p1[640], p2[640];
+    make_run("det1", false, d1, sizeof d1);
+    make_run("det2", false, d2, sizeof d2);
+    render(d1, "gear:left_main", true, 3);
+    render(d2, "gear:left_main", true, 3);
+    for (int k = 0; k < 3; k++) {
+        snprintf(p1, sizeof p1, "%s/frames/gear_left_main/frame_%05d.png", d1, k);
+        snprintf(p2, sizeof p2, "%s/frames/gear_left_main/frame_%05d.png", d2, k);
+        size_t l1, l2;
+        char *a = slurp(p1, &l1), *b = slurp(p2, &l2);
+        assert_non_null(a);
+        assert_non_null(b);
+        assert_int_equal(l1, l2);
+        assert_memory_equal(a, b, l1);
+        free(a);
+        free(b);
+    }
+}
+
+static void test_bad_camera_is_an_error(void **state)
+{
+    (void)state;
+    char dir[512], err[256] = "";
+    make_run("badcam", false, dir, sizeof dir);
+    lgRenderOptions o;
+    lg_render_default_options(&o);
+    o.camera = "gear:tail_wheel";
+    assert_int_not_equal(lg_render_run(dir, &o, err, sizeof err), 0);
+    assert_non_null(strstr(err, "tail_wheel"));
+    assert_int_not_equal(lg_render_run("/nonexistent/run", &o, err, sizeof err), 0);
+    assert_non_null(strstr(err, "scene.json"));
+}
+
+static void test_json_parser(void **state)
+{
+    (void)state;
+    char err[128];
+    lgJson *j = lg_json_parse("{\"a\": [1, -2.5e1, true, null], \"s\": \"x\\\"\\u00e9\", \"o\": {}}", err, sizeof err);
+    assert_non_null(j);
+    const lgJson *a = lg_json_get(j, "a");
+    assert_non_null(a);
+    assert_int_equal(a->type, lg_json_array);
+    assert_int_equal(a->n, 4);
+    assert_true(a->items[1].number == -25.0);
+    assert_int_equal(a->items[2].type, lg_json_bool);
+    assert_int_equal(a->items[3].type, lg_json_null);
+    assert_string_equal(lg_json_string_or(j, "s", ""), "x\"\xc3\xa9");
+    assert_true(lg_json_number_or(j, "missing", 7.0) == 7.0);
+    lg_json_free(j);
+    assert_null(lg_json_parse("{\"a\": [1, 2}", err, sizeof err));
+    assert_null(lg_json_parse("{\"a\": 1} x", err, sizeof err));
+}
+
+static void test_pose_interpolation(void **state)
+{
+    (void)state;
+    lgrScene sc;
+    char err[256];
+    assert_int_equal(lgr_scene_load(FIXTURE, &sc, err, sizeof err), 0);
+    lgrFrame f;
+    assert_int_equal(lgr_frame_alloc(&sc, &f), 0);
+    const lgCsv *c = sc.states;
+    double ta = lg_csv_at(c, 3, 0), tb = lg_csv_at(c, 4, 0);
+    int xc = sc.bodies[0].col[0];
+    lgr_frame_sample(&sc, 0.5 * (ta + tb), &f);
+    assert_true(fabs(f.pose[0].p[0] - 0.5 * (lg_csv_at(c, 3, xc) + lg_csv_at(c, 4, xc))) < 1e-9);
+    double qn = 0;
+    for (int k = 0; k < 4; k++) qn += f.pose[0].q[k] * f.pose[0].q[k];
+    assert_true(fabs(qn - 1) < 1e-9);
+    lgr_frame_sample(&sc, -10.0, &f);   /* clamps to the first row */
+    assert_true(fabs(f.pose[0].p[0] - lg_csv_at(c, 0, xc)) < 1e-12);
+    lgr_frame_free(&f);
+    lgr_scene_free(&sc);
+}
+
+static void test_write_png_helper(void **state)
+{
+    (void)state;
+    unsigned char rgba[2 * 3 * 4];
+    for (int i = 0; i < 6; i++) {
+        rgba[4 * i] = (unsigned char)(40 * i);
+        rgba[4 * i + 1] = 7;
+        rgba[4 * i + 2] = (unsigned char)(250 - i);
+        rgba[4 * i + 3] = 255;
+    }
+    char path[600];
+    snprintf(path, sizeof path, "%s/helper.png", tmp_root);
+    assert_int_equal(lg_render_write_png(path, rgba, 3, 2, 1, PNG_FILTER_SUB), 0);
+    Image im = read_png(path);
+    assert_non_null(im.rgb);
+    assert_int_equal(im.w, 3);
+    assert_int_equal(im.h, 2);
+    for (int i = 0; i < 6; i++)
+        for (int k = 0; k < 3; k++)
+            assert_int_equal(im.rgb[3 * i + k], rgba[4 * i + k]);
+    free(im.rgb);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_json_parser),
+        cmocka_unit_test(test_pose_interpolation),
+        cmocka_unit_test(test_write_png_helper),
+        cmocka_unit_test(test_frame_size_and_not_blank),
+        cmocka_unit_test(test_side_camera_shows_wheel),
+        cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_bad_camera_is_an_error),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
