@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lg_render.h" /* frames and plots: the CLI's, never the library's */
 #include "lgsim.h"
 #include "lgstudy.h" /* sweep, size-actuator, collect */
 
@@ -12,12 +13,14 @@
 static void usage(FILE *to)
 {
     fprintf(to,
-            "usage: lgsim run SCENARIO.cfg [--out DIR] [--set PATH=VALUE]... [--quiet]\n"
+            "usage: lgsim run SCENARIO.cfg [--out DIR] [--set PATH=VALUE]... [--frames] [--quiet]\n"
             "       lgsim --help | lgsim COMMAND --help\n"
             "\n"
             "commands:\n"
             "  run     simulate one landing; writes DIR/timeseries.csv, DIR/summary.json,\n"
-            "          DIR/states.csv and DIR/scene.json (DIR defaults to out/<scenario name>/)\n"
+            "          DIR/states.csv, DIR/scene.json and DIR/plots/ (DIR defaults to out/<scenario name>/)\n"
+            "  render  render PNG frames of a finished run: lgsim render DIR [--fps N] [--camera NAME]\n"
+            "  plot    plot recorded channels: lgsim plot DIR --channels a,b,c [--out FILE.png]\n"
             /* studies (src/study/) */
             "  sweep          many runs of a scenario: --vary PATH=START:STOP:COUNT|v1,v2,... (full factorial)\n"
             "                 or --samples N --seed S --disperse PATH=DIST (Monte Carlo); DIR/sweep.csv\n"
@@ -30,10 +33,16 @@ static void usage(FILE *to)
 static void run_usage(FILE *to)
 {
     fprintf(to,
-            "usage: lgsim run SCENARIO.cfg [--out DIR] [--set PATH=VALUE]... [--quiet]\n"
+            "usage: lgsim run SCENARIO.cfg [--out DIR] [--set PATH=VALUE]... [--frames] [--quiet]\n"
             "  --out DIR          output directory (default out/<scenario name>/)\n"
             "  --set PATH=VALUE   override any scenario value by its dotted path; the model is under\n"
             "                     'model.', e.g. --set model.gears.left_main.actuator.force_n=1e5\n"
+            "  --frames           also render PNG frames to DIR/frames/<camera>/ (see lgsim render --help)\n"
+            "  --fps N            frames per second of simulated time (default 30)\n"
+            "  --camera NAMES     comma-separated cameras: chase, side, front, gear:<gear> (default chase,side,front)\n"
+            "  --size WxH         frame size in pixels (default 1280x720)\n"
+            "  --mp4              also encode each camera's frames to DIR/<camera>.mp4 (needs ffmpeg)\n"
+            "  --no-plots         do not write DIR/plots/ (sweeps use this)\n"
             "  --quiet            do not print the summary\n");
 }
 
@@ -43,14 +52,58 @@ typedef struct lgRunArgs {
     const char *sets[MAX_SETS];
     int set_count;
     int quiet;
+    int frames, mp4, no_plots;
+    lgRenderOptions render;
 } lgRunArgs;
+
+/* Frame options shared by run and render; returns 1 if argv[*i] was one. */
+static int parse_frame_option(int argc, char **argv, int *i, lgRenderOptions *o, int *mp4)
+{
+    const char *arg = argv[*i];
+    if (strcmp(arg, "--fps") == 0 && *i + 1 < argc) {
+        o->fps = atof(argv[++*i]);
+        if (!(o->fps > 0.0 && o->fps <= 10000.0)) {
+            fprintf(stderr, "lgsim: --fps must be a number in (0, 10000] (got '%s')\n", argv[*i]);
+            exit(2);
+        }
+        return 1;
+    }
+    if (strcmp(arg, "--camera") == 0 && *i + 1 < argc) {
+        o->camera = argv[++*i];
+        return 1;
+    }
+    if (strcmp(arg, "--size") == 0 && *i + 1 < argc) {
+        if (sscanf(argv[++*i], "%dx%d", &o->width_px, &o->height_px) != 2 || o->width_px < 16 ||
+            o->height_px < 16 || o->width_px > 8192 || o->height_px > 8192) {
+            fprintf(stderr, "lgsim: --size must be WxH in pixels, 16..8192 (got '%s')\n", argv[*i]);
+            exit(2);
+        }
+        return 1;
+    }
+    if (strcmp(arg, "--mp4") == 0) {
+        *mp4 = 1;
+        return 1;
+    }
+    if (strcmp(arg, "--arrows") == 0) {
+        o->force_arrows = true;
+        return 1;
+    }
+    return 0;
+}
 
 static int parse_run_args(int argc, char **argv, lgRunArgs *a)
 {
     memset(a, 0, sizeof *a);
+    lg_render_default_options(&a->render);
     for (int i = 0; i < argc; i++) {
         const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+        if (parse_frame_option(argc, argv, &i, &a->render, &a->mp4)) {
+            continue;
+        } else if (strcmp(arg, "--frames") == 0) {
+            a->frames = 1;
+        } else if (strcmp(arg, "--no-plots") == 0) {
+            a->no_plots = 1;
+        } else if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
             run_usage(stdout);
             exit(0);
         } else if (strcmp(arg, "--out") == 0 && i + 1 < argc) {
@@ -82,6 +135,8 @@ static int parse_run_args(int argc, char **argv, lgRunArgs *a)
     return LG_OK;
 }
 
+static int render_frames(const char *dir, const lgRenderOptions *o, int mp4, int quiet);
+
 static int cmd_run(int argc, char **argv)
 {
     lgRunArgs a;
@@ -97,12 +152,128 @@ static int cmd_run(int argc, char **argv)
     rc = lg_sim_run(sim, a.out_dir, &err);
     if (rc != LG_OK) {
         fprintf(stderr, "%s\n", err.message);
-    } else if (!a.quiet) {
-        lg_sim_print_summary(sim, stdout);
-        printf("results in %s/ (timeseries.csv, summary.json)\n", lg_sim_output_dir(sim));
+        lg_sim_destroy(sim);
+        return rc;
     }
+    char dir[1024];
+    snprintf(dir, sizeof dir, "%s", lg_sim_output_dir(sim));
+    if (!a.quiet)
+        lg_sim_print_summary(sim, stdout);
     lg_sim_destroy(sim);
-    return rc;
+    char msg[512];
+    if (!a.no_plots && lg_plot_run(dir, msg, sizeof msg) != 0) {
+        fprintf(stderr, "lgsim: plots: %s\n", msg);
+        return 1;
+    }
+    if (a.frames && render_frames(dir, &a.render, a.mp4, a.quiet) != 0)
+        return 1;
+    if (!a.quiet)
+        printf("results in %s/ (timeseries.csv, summary.json%s%s)\n", dir, a.no_plots ? "" : ", plots/",
+               a.frames ? ", frames/" : "");
+    return LG_OK;
+}
+
+/* Frames, then optionally an MP4 per camera when ffmpeg is installed. */
+static int render_frames(const char *dir, const lgRenderOptions *o, int mp4, int quiet)
+{
+    char msg[512];
+    if (lg_render_run(dir, o, msg, sizeof msg) != 0) {
+        fprintf(stderr, "lgsim: frames: %s\n", msg);
+        return 1;
+    }
+    if (!quiet)
+        printf("frames in %s/frames/\n", dir);
+    if (!mp4)
+        return 0;
+    if (system("command -v ffmpeg >/dev/null 2>&1") != 0) {
+        fprintf(stderr, "lgsim: --mp4: ffmpeg is not installed (Debian: apt-get install ffmpeg); the PNG frames are in %s/frames/\n", dir);
+        return 1;
+    }
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "cd '%s/frames' && for c in */; do c=${c%%/}; ffmpeg -loglevel error -y -framerate %g -i \"$c/frame_%%05d.png\" "
+             "-pix_fmt yuv420p \"../$c.mp4\" || exit 1; done",
+             dir, o->fps);
+    if (system(cmd) != 0) {
+        fprintf(stderr, "lgsim: --mp4: ffmpeg failed\n");
+        return 1;
+    }
+    return 0;
+}
+
+static int cmd_render(int argc, char **argv)
+{
+    lgRenderOptions o;
+    lg_render_default_options(&o);
+    const char *dir = NULL;
+    int mp4 = 0;
+    for (int i = 0; i < argc; i++) {
+        if (parse_frame_option(argc, argv, &i, &o, &mp4))
+            continue;
+        if (strcmp(argv[i], "--help") == 0) {
+            printf("usage: lgsim render DIR [--fps N] [--camera chase,side,front,gear:NAME] [--size WxH] [--arrows] [--mp4]\n"
+                   "  renders DIR/frames/<camera>/frame_00000.png ... from the states a run saved\n");
+            return 0;
+        }
+        if (argv[i][0] == '-' || dir) {
+            fprintf(stderr, "lgsim render: unexpected argument '%s'\n", argv[i]);
+            return 2;
+        }
+        dir = argv[i];
+    }
+    if (!dir) {
+        fprintf(stderr, "lgsim render: no run directory given\n");
+        return 2;
+    }
+    return render_frames(dir, &o, mp4, 0) == 0 ? 0 : 2;
+}
+
+static int cmd_plot(int argc, char **argv)
+{
+    const char *dir = NULL, *out = NULL, *list = NULL;
+    int w = 1600, h = 1000;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--channels") == 0 && i + 1 < argc) {
+            list = argv[++i];
+        } else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+            out = argv[++i];
+        } else if (strcmp(argv[i], "--size") == 0 && i + 1 < argc) {
+            if (sscanf(argv[++i], "%dx%d", &w, &h) != 2 || w < 100 || h < 100) {
+                fprintf(stderr, "lgsim plot: --size must be WxH, at least 100x100\n");
+                return 2;
+            }
+        } else if (strcmp(argv[i], "--help") == 0) {
+            printf("usage: lgsim plot DIR --channels a,b,c [--out FILE.png] [--size WxH]\n"
+                   "  plots channels of DIR/timeseries.csv against time (default DIR/plots/channels.png)\n");
+            return 0;
+        } else if (argv[i][0] != '-' && !dir) {
+            dir = argv[i];
+        } else {
+            fprintf(stderr, "lgsim plot: unexpected argument '%s'\n", argv[i]);
+            return 2;
+        }
+    }
+    if (!dir || !list) {
+        fprintf(stderr, "lgsim plot: need DIR and --channels a,b,c\n");
+        return 2;
+    }
+    char buf[4096], out_default[1200];
+    snprintf(buf, sizeof buf, "%s", list);
+    const char *channels[64];
+    int n = 0;
+    for (char *tok = strtok(buf, ","); tok && n < 64; tok = strtok(NULL, ","))
+        channels[n++] = tok;
+    if (!out) {
+        snprintf(out_default, sizeof out_default, "%s/plots/channels.png", dir);
+        out = out_default;
+    }
+    char msg[512];
+    if (lg_plot_channels(dir, channels, n, out, w, h, msg, sizeof msg) != 0) {
+        fprintf(stderr, "lgsim plot: %s\n", msg);
+        return 2;
+    }
+    printf("%s\n", out);
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -113,6 +284,10 @@ int main(int argc, char **argv)
     }
     if (strcmp(argv[1], "run") == 0)
         return cmd_run(argc - 2, argv + 2);
+    if (strcmp(argv[1], "render") == 0)
+        return cmd_render(argc - 2, argv + 2);
+    if (strcmp(argv[1], "plot") == 0)
+        return cmd_plot(argc - 2, argv + 2);
     /* studies: src/study/, lgstudy.h */
     if (strcmp(argv[1], "sweep") == 0)
         return lg_study_main_sweep(argc - 2, argv + 2);

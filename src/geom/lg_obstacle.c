@@ -10,10 +10,14 @@
 /* MPR stops when the portal is this close to the Minkowski boundary (m). */
 #define LG_OBSTACLE_MPR_TOL 1e-7
 #define LG_OBSTACLE_MPR_ITER 200
-/* How far the interior point handed to MPR moves from the obstacle's closest
- * point toward its inside: small keeps the MPR ray close to the true
- * normal, non-zero keeps the point strictly interior. */
-#define LG_OBSTACLE_INSET 1e-3
+/* The interior point handed to MPR moves this fraction of the way from the
+ * obstacle's closest point toward its middle, and at most this fraction of
+ * the tyre's radius or half width (see lg_obstacle_contact). */
+#define LG_OBSTACLE_INSET_FRAC 0.05
+#define LG_OBSTACLE_INSET_MAX 0.25
+/* Extra MPR passes along the last normal, until it moves less than this (rad). */
+#define LG_OBSTACLE_REFINE 4
+#define LG_OBSTACLE_NORMAL_TOL 1e-6
 
 typedef struct lgObstacleQuery {
     const lgObstacle *ob;
@@ -22,6 +26,7 @@ typedef struct lgObstacleQuery {
 
 typedef struct lgWheelQuery {
     double c[3], a[3], r, half_w;
+    double centre[3];               /* interior point handed to MPR (see the ray alignment) */
 } lgWheelQuery;
 
 static double lg_clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
@@ -289,7 +294,17 @@ static void lg_wheel_centre(const void *obj, ccd_vec3_t *c)
 {
     const lgWheelQuery *w = obj;
     for (int k = 0; k < 3; k++)
-        c->v[k] = w->c[k];
+        c->v[k] = w->centre[k];
+}
+
+static bool lg_unit_dir(const ccd_vec3_t *dir, double n[3])
+{
+    double l = sqrt(dir->v[0] * dir->v[0] + dir->v[1] * dir->v[1] + dir->v[2] * dir->v[2]);
+    if (!(l > 0.0) || !isfinite(l))
+        return false;
+    for (int k = 0; k < 3; k++)
+        n[k] = dir->v[k] / l;
+    return true;
 }
 
 /* ---- queries -------------------------------------------------------------- */
@@ -301,7 +316,7 @@ static bool lg_wheel_query(const lgWheelShape *wheel, lgWheelQuery *w)
     if (!(an > 0.0) || !isfinite(an) || !(wheel->radius_m > 0.0) || !(wheel->width_m >= 0.0))
         return false;
     for (int k = 0; k < 3; k++) {
-        w->c[k] = wheel->centre_m[k];
+        w->c[k] = w->centre[k] = wheel->centre_m[k];
         w->a[k] = wheel->axle[k] / an;
         if (!isfinite(w->c[k]))
             return false;
@@ -335,18 +350,40 @@ bool lg_obstacle_contact(const lgObstacle *ob, const lgWheelShape *wheel, lgObst
     if (!lg_wheel_query(wheel, &w) || !lg_bounds_overlap(ob, &w))
         return false;
 
-    /* MPR's depth is measured along the ray from the centres' difference, so
-     * a centre on the obstacle next to the wheel makes that ray (nearly) the
-     * true normal: a wheel near a step's edge gets the top face or the
-     * corner, not the face the geometric centre happens to look at. */
+    /* MPR measures depth along the ray through the two centres. Put the
+     * obstacle's centre just inside its point closest to the wheel centre,
+     * and shift the wheel's centre by the same vector, so the ray is the
+     * closest-point direction - the exact normal for a wheel rolling in the
+     * section's plane - and a wheel near a step's edge gets the top face or
+     * the corner, not whatever face the obstacle's middle looks at. */
     lgObstacleQuery q = {.ob = ob};
-    double qx, qz;
-    lg_section_closest(ob, w.c[0], w.c[2], &qx, &qz);
-    double qy = lg_clamp(w.c[1], ob->y_min_m, ob->y_max_m);
-    double iy = 0.5 * (ob->y_min_m + ob->y_max_m);
-    q.centre[0] = qx + LG_OBSTACLE_INSET * (ob->interior_x_m - qx);
-    q.centre[1] = qy + LG_OBSTACLE_INSET * (iy - qy);
-    q.centre[2] = qz + LG_OBSTACLE_INSET * (ob->interior_z_m - qz);
+    double qc[3], in[3], s[3];
+    lg_section_closest(ob, w.c[0], w.c[2], &qc[0], &qc[2]);
+    qc[1] = lg_clamp(w.c[1], ob->y_min_m, ob->y_max_m);
+    in[0] = ob->interior_x_m;
+    in[1] = 0.5 * (ob->y_min_m + ob->y_max_m);
+    in[2] = ob->interior_z_m;
+    double gap = 0.0, reach = 0.0;
+    for (int k = 0; k < 3; k++) {
+        s[k] = in[k] - qc[k];
+        gap += (w.c[k] - qc[k]) * (w.c[k] - qc[k]);
+        reach += s[k] * s[k];
+    }
+    reach = sqrt(reach);
+    /* any fraction in (0, 1] is strictly inside a convex section; keep the
+     * shift small against the wheel so the wheel's centre stays inside too */
+    double f = reach > 0.0 ? fmin(LG_OBSTACLE_INSET_FRAC, LG_OBSTACLE_INSET_MAX * fmin(w.r, w.half_w) / reach) : 0.0;
+    if (!(f > 0.0))
+        f = LG_OBSTACLE_INSET_FRAC; /* zero-width tyre: leave its centre, accept a slightly skewed ray */
+    double sa = 0.0;
+    for (int k = 0; k < 3; k++) {
+        s[k] *= f;
+        q.centre[k] = qc[k] + s[k];
+        sa += s[k] * w.a[k];
+    }
+    if (gap > 0.0 && fabs(sa) < w.half_w && sqrt(fmax(0.0, f * f * reach * reach - sa * sa)) < w.r)
+        for (int k = 0; k < 3; k++)
+            w.centre[k] += s[k]; /* the wheel centre outside the obstacle: align the ray exactly */
 
     ccd_t ccd;
     CCD_INIT(&ccd);
@@ -361,14 +398,42 @@ bool lg_obstacle_contact(const lgObstacle *ob, const lgWheelShape *wheel, lgObst
     ccd_vec3_t dir, pos;
     if (ccdMPRPenetration(&q, &w, &ccd, &depth, &dir, &pos) != 0)
         return false;
-    double n = sqrt(dir.v[0] * dir.v[0] + dir.v[1] * dir.v[1] + dir.v[2] * dir.v[2]);
-    if (!(depth > 0.0) || !(n > 0.0) || !isfinite(depth))
+    double n[3], p[3], d = depth;
+    if (!lg_unit_dir(&dir, n) || !(d > 0.0) || !isfinite(d))
         return false; /* grazing touch: no force to apply */
+    for (int k = 0; k < 3; k++)
+        p[k] = pos.v[k];
+
+    /* A steered or cambered tyre breaks the plane symmetry the closest point
+     * relies on. Refine: any point nearer the origin than the depth is
+     * inside the Minkowski difference, so cast the next ray exactly along
+     * the last normal (centres straddling the last contact point keep ccd's
+     * pos meaningful). When the first ray was already exact one pass
+     * confirms it. */
+    for (int it = 0; it < LG_OBSTACLE_REFINE; it++) {
+        for (int k = 0; k < 3; k++) {
+            double v0 = -0.25 * d * n[k]; /* obstacle minus wheel: into the obstacle */
+            q.centre[k] = p[k] + 0.5 * v0;
+            w.centre[k] = p[k] - 0.5 * v0;
+        }
+        double n2[3];
+        if (ccdMPRPenetration(&q, &w, &ccd, &depth, &dir, &pos) != 0 || !lg_unit_dir(&dir, n2) ||
+            !(depth > 0.0) || !isfinite(depth))
+            break; /* keep the last good answer */
+        double change = fabs(n2[0] - n[0]) + fabs(n2[1] - n[1]) + fabs(n2[2] - n[2]);
+        d = depth;
+        for (int k = 0; k < 3; k++) {
+            n[k] = n2[k];
+            p[k] = pos.v[k];
+        }
+        if (change < LG_OBSTACLE_NORMAL_TOL)
+            break;
+    }
     out->touching = true;
-    out->depth_m = depth;
+    out->depth_m = d;
     for (int k = 0; k < 3; k++) {
-        out->normal[k] = dir.v[k] / n;
-        out->point_m[k] = pos.v[k];
+        out->normal[k] = n[k];
+        out->point_m[k] = p[k];
     }
     return true;
 }
