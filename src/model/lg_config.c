@@ -30,6 +30,8 @@ _Static_assert(sizeof(lgOleoLaw) == sizeof(int), "enum size");
 _Static_assert(sizeof(lgTyreVertical) == sizeof(int), "enum size");
 _Static_assert(sizeof(lgGearType) == sizeof(int), "enum size");
 _Static_assert(sizeof(lgActuatorAttach) == sizeof(int), "enum size");
+_Static_assert(sizeof(lgSteeringMode) == sizeof(int), "enum size");
+_Static_assert(sizeof(lgObstacleShape) == sizeof(int), "enum size");
 
 #define LG_MSG_MAX 768
 
@@ -214,7 +216,8 @@ static int lg_levenshtein(const char *a, const char *b)
 }
 
 /* " (did you mean 'x'?)" for the nearest candidate, or "" when none is close:
- * at most 3 edits, and at most half the word, so short words do not match everything. */
+ * at most 3 edits, and at most half the word, so short words do not match everything;
+ * failing that, a candidate that is the word plus a "_..." suffix. */
 static const char *lg_suggest(const char *word, const char *const *cands, size_t n, char *buf, size_t bn)
 {
     int limit = (int)(strlen(word) + 1) / 2;
@@ -229,6 +232,11 @@ static const char *lg_suggest(const char *word, const char *const *cands, size_t
             best = cands[i];
         }
     }
+    /* none close: the word may lack a unit suffix ("angle" for "angle_deg", "arresting" for "arresting_gear") */
+    size_t wl = strlen(word);
+    for (size_t i = 0; !best && wl >= 4 && i < n; i++)
+        if (strncmp(cands[i], word, wl) == 0 && cands[i][wl] == '_')
+            best = cands[i];
     if (best)
         snprintf(buf, bn, " (did you mean '%s'?)", best);
     else
@@ -259,7 +267,9 @@ typedef enum lgKind {
     K_ENUM,     /* int, value = index into names */
     K_VEC3,     /* double[3]; array or list of 3 numbers */
     K_GROUP,    /* fixed sub-schema; offset = sub-object (0: the same object) */
-    K_LIST,     /* list of groups with the sub-schema (contact points) */
+    K_INT,      /* int; an integer in the file (no float) */
+    K_LIST,     /* list of groups with the sub-schema (contact points); count at count_offset */
+    K_PAIRS,    /* list of [x, y] number pairs (schedules, profiles), see lgPairs */
     K_GEARS,    /* group of gear groups named by the user; the object is the lgModelDef */
     K_OVERRIDE, /* scenario model_override: must be a group, merged into the model tree */
 } lgKind;
@@ -280,6 +290,16 @@ typedef struct lgRange {
 #define LE(x) {R_NONE, 0, R_LE, (x)}
 #define OPEN(a, b) {R_GT, (a), R_LT, (b)}
 #define CLOSED(a, b) {R_GE, (a), R_LE, (b)}
+#define OPEN_CLOSED(a, b) {R_GT, (a), R_LE, (b)}
+
+/* K_PAIRS: where the count and the two arrays are, how many points, what the
+ * numbers are called in messages, and the range of y; x must strictly increase. */
+typedef struct lgPairs {
+    size_t count_offset, x_offset, y_offset; /* into the group's object */
+    int min, max;
+    const char *x_name, *y_name;
+    lgRange y_range;
+} lgPairs;
 
 struct lgSchema;
 typedef int (*lgCheckFn)(lgCtx *c, config_setting_t *grp, const char *path, void *obj);
@@ -296,37 +316,52 @@ typedef struct lgKey {
     const char *const *names;   /* K_ENUM, NULL-terminated */
     const struct lgSchema *sub; /* K_GROUP, K_LIST */
     const char *when;           /* set: key is used (and required) only when the K_ENUM key */
-    int when_value;             /* `when` of the same group has this value; an error otherwise */
+    unsigned when_mask;         /* `when` of the same group has one of these values (bit v = value v); an error otherwise */
+    size_t count_offset;        /* K_LIST: the int count field in the same object */
+    const lgPairs *pairs;       /* K_PAIRS */
 } lgKey;
 
 typedef struct lgSchema {
     const lgKey *keys;
     size_t count;
     lgCheckFn check;     /* rules relating keys, run after the keys were read */
-    size_t elem_size;    /* K_LIST: element size, ... */
-    int max;             /* ... maximum count, ... */
-    size_t count_offset; /* ... and the int count field in the parent object */
+    size_t elem_size;    /* K_LIST: element size ... */
+    int max;             /* ... and maximum count */
 } lgSchema;
 
-#define SCHEMA(keys, check) {keys, sizeof keys / sizeof keys[0], check, 0, 0, 0}
+#define SCHEMA(keys, check) {keys, sizeof keys / sizeof keys[0], check, 0, 0}
+#define LIST_SCHEMA(keys, check, type, max) {keys, sizeof keys / sizeof keys[0], check, sizeof(type), max}
+#define BIT(v) (1u << (v))
 
 /* Row makers; T is #defined to the struct the table fills. */
 #define NUM(n, u, fl, d, r, f) {.name = n, .kind = K_NUM, .flags = fl, .unit = u, .def = d, .range = r, .offset = offsetof(T, f)}
 #define NUM_WHEN(n, u, r, f, w, wv) \
-    {.name = n, .kind = K_NUM, .flags = REQ, .unit = u, .range = r, .offset = offsetof(T, f), .when = w, .when_value = wv}
+    {.name = n, .kind = K_NUM, .flags = REQ, .unit = u, .range = r, .offset = offsetof(T, f), .when = w, .when_mask = BIT(wv)}
+#define NUM_WHEN_MASK(n, u, r, f, w, mask) \
+    {.name = n, .kind = K_NUM, .flags = REQ, .unit = u, .range = r, .offset = offsetof(T, f), .when = w, .when_mask = mask}
+#define INT(n, fl, d, r, f) {.name = n, .kind = K_INT, .flags = fl, .def = d, .range = r, .offset = offsetof(T, f)}
 #define BOOL(n, d, f) {.name = n, .kind = K_BOOL, .flags = OPT, .def = d, .offset = offsetof(T, f)}
 #define STR(n, f) {.name = n, .kind = K_STR, .flags = REQ, .offset = offsetof(T, f), .size = sizeof(((T *)0)->f)}
+#define STR_OPT(n, f) {.name = n, .kind = K_STR, .flags = OPT, .offset = offsetof(T, f), .size = sizeof(((T *)0)->f)}
 #define ENUM(n, names_, f) {.name = n, .kind = K_ENUM, .flags = REQ, .names = names_, .offset = offsetof(T, f)}
 #define VEC(n, u, fl, f) {.name = n, .kind = K_VEC3, .flags = fl, .unit = u, .offset = offsetof(T, f)}
 #define GROUP(n, fl, s, f) {.name = n, .kind = K_GROUP, .flags = fl, .sub = &s, .offset = offsetof(T, f)}
 #define GROUP_SAME(n, fl, s) {.name = n, .kind = K_GROUP, .flags = fl, .sub = &s, .offset = 0}
 #define GROUP_SAME_WHEN(n, s, w, wv) \
-    {.name = n, .kind = K_GROUP, .flags = REQ, .sub = &s, .offset = 0, .when = w, .when_value = wv}
+    {.name = n, .kind = K_GROUP, .flags = REQ, .sub = &s, .offset = 0, .when = w, .when_mask = BIT(wv)}
+#define LIST(n, s, f, cf) \
+    {.name = n, .kind = K_LIST, .flags = OPT, .sub = &s, .offset = offsetof(T, f), .count_offset = offsetof(T, cf)}
+#define PAIRS(n, fl, p) {.name = n, .kind = K_PAIRS, .flags = fl, .pairs = &p}
+#define PAIRS_WHEN_MASK(n, p, w, mask) {.name = n, .kind = K_PAIRS, .flags = REQ, .pairs = &p, .when = w, .when_mask = mask}
 
 static const char *const lg_gear_types[] = {"single_bar", "four_bar", NULL};
 static const char *const lg_attach_names[] = {"strut", "knee", NULL};
 static const char *const lg_oleo_laws[] = {"linear", "polytropic", NULL};
 static const char *const lg_tyre_laws[] = {"linear", "pressure", NULL};
+static const char *const lg_steering_modes[] = {"fixed", "steered", "castoring", NULL};
+static const char *const lg_obstacle_shapes[] = {"box", "bump", "ramp", "profile", NULL};
+static const char *const lg_deck_motions[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+_Static_assert(sizeof lg_deck_motions / sizeof lg_deck_motions[0] == lg_deck_axes, "deck axes");
 
 /* --- cross-key checks (the keys of the group were read already) --- */
 
@@ -387,6 +422,9 @@ static int lg_check_scenario(lgCtx *c, config_setting_t *grp, const char *path, 
     else if (sd->output_interval_s < sd->dt_s)
         return lg_fail(c, lg_member(grp, "output_interval_s"), "output_interval_s must be >= dt_s = %s (got %s)",
                        lg_fmt_num(sd->dt_s, a, sizeof a), lg_fmt_num(sd->output_interval_s, b, sizeof b));
+    for (int i = 0; i < sd->obstacle_count; i++) /* unnamed: "obstacle<i>", i as in obstacles[i] */
+        if (!sd->obstacles[i].name[0])
+            snprintf(sd->obstacles[i].name, sizeof sd->obstacles[i].name, "obstacle%d", i);
     return 0;
 }
 
@@ -394,6 +432,141 @@ static int lg_check_drop_test(lgCtx *c, config_setting_t *grp, const char *path,
 {
     (void)c, (void)grp, (void)path;
     ((lgDropTestDef *)obj)->enabled = true; /* the group's presence turns the rig on */
+    return 0;
+}
+
+/* Presence of the group turns the part on (brake, hook, arresting gear). */
+static int lg_check_brake(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    (void)c, (void)grp, (void)path;
+    ((lgBrakeDef *)obj)->present = true;
+    return 0;
+}
+
+static int lg_check_hook(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    (void)c, (void)grp, (void)path;
+    ((lgHookDef *)obj)->present = true;
+    return 0;
+}
+
+static int lg_check_arresting(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    (void)c, (void)grp, (void)path;
+    ((lgArrestingDef *)obj)->present = true; /* the model's hook is checked once the model is read */
+    return 0;
+}
+
+/* The member if given, else the group (where a message about it points). */
+static config_setting_t *lg_member_or_group(config_setting_t *grp, const char *name)
+{
+    config_setting_t *s = lg_member(grp, name);
+    return s ? s : grp;
+}
+
+static int lg_check_steering(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgSteeringDef *st = obj;
+    char a[32];
+    if (st->mode == lg_steer_castoring && !(st->trail_m > 0.0))
+        return lg_fail(c, lg_member_or_group(grp, "trail_m"), "%s: castoring needs a positive trail_m (got %s)", path,
+                       lg_fmt_num(st->trail_m, a, sizeof a));
+    return 0;
+}
+
+/* The file a scenario key names, relative to the scenario file's folder. */
+static int lg_resolve_path(lgCtx *c, const char *scenario_path, const config_setting_t *s, const char *what,
+                           char *out)
+{
+    const char *name = config_setting_get_string(s);
+    const char *slash = strrchr(scenario_path, '/');
+    int n;
+    if (name[0] == '/' || !slash)
+        n = snprintf(out, LG_PATH_MAX, "%s", name);
+    else
+        n = snprintf(out, LG_PATH_MAX, "%.*s/%s", (int)(slash - scenario_path), scenario_path, name);
+    if (n < 0 || n >= LG_PATH_MAX)
+        return lg_fail(c, s, "%s path too long (at most %d characters)", what, LG_PATH_MAX - 1);
+    return 0;
+}
+
+/* 0 if path can be opened and read, else the errno. */
+static int lg_unreadable(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    int e = errno;
+    if (!f)
+        return e ? e : EIO;
+    errno = 0;
+    int bad = fgetc(f) == EOF && ferror(f); /* fopen succeeds on a folder; the first read says EISDIR */
+    e = errno;
+    fclose(f);
+    return bad ? (e ? e : EIO) : 0;
+}
+
+static int lg_check_deck(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    lgDeckDef *d = obj;
+    config_setting_t *h = lg_member(grp, "history_file");
+    if (!h)
+        return 0;
+    for (int a = 0; a < lg_deck_axes; a++)
+        if (lg_member(grp, lg_deck_motions[a]))
+            return lg_fail(c, h, "%s: give either sinusoids or history_file, not both (%s.%s is given too)", path,
+                           path, lg_deck_motions[a]);
+    char kp[LG_PATH_MAX];
+    lg_join(kp, sizeof kp, path, "history_file");
+    int rc = lg_resolve_path(c, c->file, h, kp, d->history_path);
+    if (rc)
+        return rc;
+    int e = lg_unreadable(d->history_path);
+    if (e)
+        return lg_fail(c, h, "cannot read %s %s: %s", kp, d->history_path, strerror(e));
+    return 0;
+}
+
+/* Profile points (relative x, height): a convex solid on the baseline, so the
+ * slopes between successive points must not increase. */
+static int lg_check_obstacle(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgObstacleDef *o = obj;
+    if (o->shape != lg_obstacle_profile)
+        return 0;
+    const double *x = o->profile_x_m, *h = o->profile_h_m;
+    for (int i = 1; i + 1 < o->profile_count; i++) {
+        /* slope(i-1, i) >= slope(i, i+1), multiplied out (the x steps are > 0) */
+        double left = (h[i] - h[i - 1]) * (x[i + 1] - x[i]);
+        double right = (h[i + 1] - h[i]) * (x[i] - x[i - 1]);
+        double tol = 1e-12 * (fabs(left) + fabs(right));
+        if (right > left + tol) {
+            config_setting_t *p = lg_member(grp, "profile");
+            config_setting_t *at = p ? config_setting_get_elem(p, (unsigned)(i + 1)) : NULL;
+            return lg_fail(c, at ? at : lg_member_or_group(grp, "profile"),
+                           "%s.profile must be convex (slopes non-increasing): the slope rises at point %d", path,
+                           i + 1);
+        }
+    }
+    return 0;
+}
+
+static int lg_check_patch(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgPatchDef *p = obj;
+    char a[32], b[32];
+    if (!(p->end_x_m > p->start_x_m))
+        return lg_fail(c, lg_member(grp, "end_x_m"), "%s.end_x_m must be > start_x_m = %s (got %s)", path,
+                       lg_fmt_num(p->start_x_m, a, sizeof a), lg_fmt_num(p->end_x_m, b, sizeof b));
+    return 0;
+}
+
+static int lg_check_braking(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    const lgBrakingDef *b = obj;
+    char x[32], y[32];
+    if (!(b->release_slip > b->target_slip))
+        return lg_fail(c, lg_member_or_group(grp, lg_member(grp, "release_slip") ? "release_slip" : "target_slip"),
+                       "%s.release_slip must be > target_slip = %s (got %s)", path,
+                       lg_fmt_num(b->target_slip, x, sizeof x), lg_fmt_num(b->release_slip, y, sizeof y));
     return 0;
 }
 
@@ -443,6 +616,7 @@ static const lgKey lg_tyre_keys[] = {
     NUM("rolling_resistance", NULL, OPT, 0.02, GE(0), rolling_resistance),
     NUM("low_speed_mps", "m/s", OPT, 0.5, GT(0), low_speed_mps),
     NUM("lateral_stiffness_npm", "N/m", OPT, 5.0e5, GT(0), lateral_stiffness_npm),
+    NUM("longitudinal_relaxation_m", "m", OPT, 0.1, GT(0), longitudinal_relaxation_m),
 };
 #undef T
 static const lgSchema lg_tyre_schema = SCHEMA(lg_tyre_keys, NULL);
@@ -454,6 +628,32 @@ static const lgKey lg_wheel_keys[] = {
 };
 #undef T
 static const lgSchema lg_wheel_schema = SCHEMA(lg_wheel_keys, NULL);
+
+#define T lgBrakeDef
+static const lgKey lg_brake_keys[] = {
+    NUM("piston_area_m2", "m^2", REQ, 0, GT(0), piston_area_m2),
+    NUM("pad_friction", NULL, REQ, 0, OPEN_CLOSED(0, 1.5), pad_friction),
+    NUM("mean_radius_m", "m", REQ, 0, GT(0), mean_radius_m),
+    INT("friction_faces", REQ, 0, CLOSED(1, 32), friction_faces),
+    NUM("max_pressure_pa", "Pa", REQ, 0, GT(0), max_pressure_pa),
+    NUM("lag_s", "s", OPT, 0.05, GT(0), lag_s),
+};
+#undef T
+static const lgSchema lg_brake_schema = SCHEMA(lg_brake_keys, lg_check_brake);
+
+#define T lgSteeringDef
+static const lgKey lg_steering_keys[] = {
+    ENUM("mode", lg_steering_modes, mode),
+    NUM("max_angle_deg", "deg", OPT, 60.0, OPEN(0, 180), max_angle_deg),
+    NUM("rate_dps", "deg/s", OPT, 30.0, GT(0), rate_dps),
+    NUM("torque_nm", "N m", OPT, 5000.0, GT(0), torque_nm),
+    NUM("damping_nmsprad", "N m s/rad", OPT, 200.0, GE(0), damping_nmsprad),
+    NUM("trail_m", "m", OPT, 0.0, GE(0), trail_m),
+    NUM("fork_mass_kg", "kg", OPT, 20.0, GT(0), fork_mass_kg),
+    NUM("fork_inertia_kgm2", "kg m^2", OPT, 1.0, GT(0), fork_inertia_kgm2),
+};
+#undef T
+static const lgSchema lg_steering_schema = SCHEMA(lg_steering_keys, lg_check_steering);
 
 #define T lgGearDef
 static const lgKey lg_extension_keys[] = {
@@ -498,6 +698,8 @@ static const lgKey lg_gear_keys[] = {
     GROUP("oleo", REQ, lg_oleo_schema, oleo),
     GROUP("wheel", REQ, lg_wheel_schema, wheel),
     GROUP("tyre", REQ, lg_tyre_schema, tyre),
+    GROUP("brake", OPT, lg_brake_schema, brake),
+    GROUP("steering", OPT, lg_steering_schema, steering),
 };
 #undef T
 static const lgSchema lg_gear_schema = SCHEMA(lg_gear_keys, NULL);
@@ -508,9 +710,8 @@ static const lgKey lg_contact_keys[] = {
     VEC("position_m", "m", REQ, position_m),
 };
 #undef T
-static const lgSchema lg_contact_schema = {lg_contact_keys, sizeof lg_contact_keys / sizeof lg_contact_keys[0], NULL,
-                                           sizeof(lgContactPointDef), LG_MAX_CONTACT_POINTS,
-                                           offsetof(lgAirframeDef, contact_point_count)};
+static const lgSchema lg_contact_schema =
+    LIST_SCHEMA(lg_contact_keys, NULL, lgContactPointDef, LG_MAX_CONTACT_POINTS);
 
 #define T lgAirframeDef
 static const lgKey lg_inertia_keys[] = {
@@ -525,17 +726,24 @@ static const lgKey lg_airframe_keys[] = {
     NUM("mass_kg", "kg", REQ, 0, GT(0), mass_kg),
     GROUP_SAME("inertia", REQ, lg_inertia_schema),
     NUM("drag_area_m2", "m^2", OPT, 0.0, GE(0), drag_area_m2),
-    {.name = "contact_points", .kind = K_LIST, .flags = OPT, .sub = &lg_contact_schema,
-     .offset = offsetof(lgAirframeDef, contact_points)},
+    LIST("contact_points", lg_contact_schema, contact_points, contact_point_count),
 };
 #undef T
 static const lgSchema lg_airframe_schema = SCHEMA(lg_airframe_keys, NULL);
+
+#define T lgHookDef
+static const lgKey lg_hook_keys[] = {
+    VEC("point_m", "m", REQ, point_m),
+};
+#undef T
+static const lgSchema lg_hook_schema = SCHEMA(lg_hook_keys, lg_check_hook);
 
 #define T lgModelDef
 static const lgKey lg_model_keys[] = {
     STR("name", name),
     NUM("collapse_angle_deg", "deg", REQ, 0, OPEN(0, 180), collapse_angle_deg),
     GROUP("airframe", REQ, lg_airframe_schema, airframe),
+    GROUP("hook", OPT, lg_hook_schema, hook),
     {.name = "gears", .kind = K_GEARS, .flags = REQ},
 };
 #undef T
@@ -584,9 +792,103 @@ static const lgKey lg_environment_keys[] = {
     GROUP_SAME("surface", REQ, lg_surface_schema),
     GROUP_SAME("lift", OPT, lg_lift_schema),
     GROUP_SAME("gust", OPT, lg_gust_schema),
+    NUM("side_force_n", "N", OPT, 0.0, ANY, side_force_n),
 };
 #undef T
 static const lgSchema lg_environment_schema = SCHEMA(lg_environment_keys, NULL);
+
+#define T lgSinusoidDef
+static const lgKey lg_sinusoid_m_keys[] = {
+    NUM("amplitude", "m", REQ, 0, ANY, amplitude),
+    NUM("period_s", "s", REQ, 0, GT(0), period_s),
+    NUM("phase_deg", "deg", OPT, 0.0, ANY, phase_deg),
+};
+static const lgKey lg_sinusoid_deg_keys[] = {
+    NUM("amplitude", "deg", REQ, 0, ANY, amplitude),
+    NUM("period_s", "s", REQ, 0, GT(0), period_s),
+    NUM("phase_deg", "deg", OPT, 0.0, ANY, phase_deg),
+};
+#undef T
+static const lgSchema lg_sinusoid_m_schema = LIST_SCHEMA(lg_sinusoid_m_keys, NULL, lgSinusoidDef, LG_MAX_SINUSOIDS);
+static const lgSchema lg_sinusoid_deg_schema =
+    LIST_SCHEMA(lg_sinusoid_deg_keys, NULL, lgSinusoidDef, LG_MAX_SINUSOIDS);
+
+#define T lgDeckDef
+static const lgKey lg_deck_keys[] = {
+    VEC("pivot_m", "m", OPT, pivot_m),
+    LIST("surge", lg_sinusoid_m_schema, sinusoids[lg_deck_surge], sinusoid_count[lg_deck_surge]),
+    LIST("sway", lg_sinusoid_m_schema, sinusoids[lg_deck_sway], sinusoid_count[lg_deck_sway]),
+    LIST("heave", lg_sinusoid_m_schema, sinusoids[lg_deck_heave], sinusoid_count[lg_deck_heave]),
+    LIST("roll", lg_sinusoid_deg_schema, sinusoids[lg_deck_roll], sinusoid_count[lg_deck_roll]),
+    LIST("pitch", lg_sinusoid_deg_schema, sinusoids[lg_deck_pitch], sinusoid_count[lg_deck_pitch]),
+    LIST("yaw", lg_sinusoid_deg_schema, sinusoids[lg_deck_yaw], sinusoid_count[lg_deck_yaw]),
+    {.name = "history_file", .kind = K_STR, .flags = OPT | NOSTORE}, /* resolved by lg_check_deck */
+};
+#undef T
+static const lgSchema lg_deck_schema = SCHEMA(lg_deck_keys, lg_check_deck);
+
+#define T lgObstacleDef
+static const lgPairs lg_profile_pairs = {offsetof(T, profile_count), offsetof(T, profile_x_m), offsetof(T, profile_h_m),
+                                         2, LG_MAX_PROFILE_POINTS, "x_m", "h_m", GE(0)};
+#define SOLID (BIT(lg_obstacle_box) | BIT(lg_obstacle_bump) | BIT(lg_obstacle_ramp))
+static const lgKey lg_obstacle_keys[] = {
+    STR_OPT("name", name),
+    ENUM("shape", lg_obstacle_shapes, shape),
+    NUM("x_m", "m", REQ, 0, ANY, x_m),
+    NUM("y_m", "m", OPT, 0.0, ANY, y_m),
+    NUM_WHEN_MASK("length_m", "m", GT(0), length_m, "shape", SOLID),
+    NUM("width_m", "m", REQ, 0, GT(0), width_m),
+    NUM_WHEN_MASK("height_m", "m", GT(0), height_m, "shape", SOLID),
+    PAIRS_WHEN_MASK("profile", lg_profile_pairs, "shape", BIT(lg_obstacle_profile)),
+};
+#undef SOLID
+#undef T
+static const lgSchema lg_obstacle_schema = LIST_SCHEMA(lg_obstacle_keys, lg_check_obstacle, lgObstacleDef,
+                                                       LG_MAX_OBSTACLES);
+
+#define T lgPatchDef
+static const lgKey lg_patch_keys[] = {
+    NUM("start_x_m", "m", REQ, 0, ANY, start_x_m),
+    NUM("end_x_m", "m", REQ, 0, ANY, end_x_m),
+    NUM("friction", NULL, REQ, 0, GE(0), friction),
+};
+#undef T
+static const lgSchema lg_patch_schema = LIST_SCHEMA(lg_patch_keys, lg_check_patch, lgPatchDef, LG_MAX_PATCHES);
+
+#define T lgBrakingDef
+static const lgPairs lg_pedal_pairs = {offsetof(T, pedal.count), offsetof(T, pedal.t_s), offsetof(T, pedal.value), 1,
+                                       LG_MAX_SCHEDULE_POINTS, "t_s", "value", CLOSED(0, 1)};
+static const lgKey lg_braking_keys[] = {
+    PAIRS("pedal", REQ, lg_pedal_pairs),
+    BOOL("anti_skid", 0, anti_skid),
+    NUM("target_slip", NULL, OPT, 0.12, OPEN(0, 1), target_slip),
+    NUM("gain_per_slip", "1/s", OPT, 20.0, GT(0), gain_per_slip),
+    NUM("release_slip", NULL, OPT, 0.35, OPEN(0, 1), release_slip),
+};
+#undef T
+static const lgSchema lg_braking_schema = SCHEMA(lg_braking_keys, lg_check_braking);
+
+#define T lgSteeringCommandDef
+static const lgPairs lg_steer_pairs = {offsetof(T, angle_deg.count), offsetof(T, angle_deg.t_s),
+                                       offsetof(T, angle_deg.value), 1, LG_MAX_SCHEDULE_POINTS, "t_s", "angle_deg",
+                                       CLOSED(-180, 180)};
+static const lgKey lg_steer_command_keys[] = {
+    PAIRS("angle_deg", REQ, lg_steer_pairs),
+};
+#undef T
+static const lgSchema lg_steer_command_schema = SCHEMA(lg_steer_command_keys, NULL);
+
+#define T lgArrestingDef
+static const lgKey lg_arresting_keys[] = {
+    NUM("pendant_x_m", "m", REQ, 0, ANY, pendant_x_m),
+    NUM("pendant_height_m", "m", OPT, 0.05, GE(0), pendant_height_m),
+    NUM("plateau_n", "N", REQ, 0, GT(0), plateau_n),
+    NUM("rise_m", "m", OPT, 10.0, GT(0), rise_m),
+    NUM("damping_nspm", "N s/m", OPT, 0.0, GE(0), damping_nspm),
+    NUM("max_runout_m", "m", REQ, 0, GT(0), max_runout_m),
+};
+#undef T
+static const lgSchema lg_arresting_schema = SCHEMA(lg_arresting_keys, lg_check_arresting);
 
 #define T lgDropTestDef
 static const lgKey lg_drop_test_keys[] = {
@@ -604,9 +906,16 @@ static const lgKey lg_scenario_keys[] = {
     NUM("dt_s", "s", REQ, 0, GT(0), dt_s),
     NUM("output_interval_s", "s", OPT, 0.0, GT(0), output_interval_s),
     BOOL("stop_on_collapse", 1, stop_on_collapse),
+    BOOL("stop_when_stopped", 0, stop_when_stopped),
     GROUP("initial", REQ, lg_initial_schema, initial),
     GROUP("environment", REQ, lg_environment_schema, environment),
     GROUP("drop_test", OPT, lg_drop_test_schema, drop_test),
+    GROUP("deck", OPT, lg_deck_schema, deck),
+    LIST("obstacles", lg_obstacle_schema, obstacles, obstacle_count),
+    LIST("patches", lg_patch_schema, patches, patch_count),
+    GROUP("braking", OPT, lg_braking_schema, braking),
+    GROUP("steering", OPT, lg_steer_command_schema, steering),
+    GROUP("arresting_gear", OPT, lg_arresting_schema, arresting),
     {.name = "model_override", .kind = K_OVERRIDE, .flags = OPT},
 };
 #undef T
@@ -803,7 +1112,49 @@ static int lg_walk_list(lgCtx *c, const lgKey *k, config_setting_t *s, const cha
         if (rc)
             return rc;
     }
-    *(int *)(obj + sub->count_offset) = n;
+    *(int *)(obj + k->count_offset) = n;
+    return 0;
+}
+
+/* The element of s with a source line, else s (so a message points at a line). */
+static const config_setting_t *lg_at(const config_setting_t *e, const config_setting_t *s)
+{
+    return e && (e->hook || config_setting_source_line(e) > 0) ? e : s;
+}
+
+/* A list of [x, y] pairs: ( [0.0, 0.0], [1.0, 1.0] ), each pair an array or a list. */
+static int lg_read_pairs(lgCtx *c, const lgKey *k, config_setting_t *s, const char *kp, char *obj)
+{
+    const lgPairs *p = k->pairs;
+    char got[96], a[32], b[32];
+    int n = config_setting_length(s);
+    if (config_setting_type(s) != CONFIG_TYPE_LIST && !(config_setting_type(s) == CONFIG_TYPE_ARRAY && n == 0))
+        return lg_fail(c, s, "%s must be a list of [%s, %s] pairs like ( [0.0, 0.0], [1.0, 1.0] ) (got %s)", kp,
+                       p->x_name, p->y_name, lg_describe(s, got, sizeof got));
+    if (n < p->min || n > p->max)
+        return lg_fail(c, s, "%s must hold %d to %d [%s, %s] points (got %d)", kp, p->min, p->max, p->x_name,
+                       p->y_name, n);
+    double *x = (double *)(obj + p->x_offset), *y = (double *)(obj + p->y_offset);
+    for (int i = 0; i < n; i++) {
+        const config_setting_t *e = lg_at(config_setting_get_elem(s, (unsigned)i), s);
+        int type = config_setting_type(e);
+        char ep[LG_PATH_MAX + 48];
+        int rc;
+        if ((type != CONFIG_TYPE_ARRAY && type != CONFIG_TYPE_LIST) || config_setting_length(e) != 2)
+            return lg_fail(c, e, "%s[%d] must be a pair [%s, %s] of numbers (got %s)", kp, i, p->x_name, p->y_name,
+                           lg_describe(e, got, sizeof got));
+        snprintf(ep, sizeof ep, "%s[%d] %s", kp, i, p->x_name);
+        if ((rc = lg_read_number(c, lg_at(config_setting_get_elem(e, 0), e), ep, &x[i])))
+            return rc;
+        if (i > 0 && !(x[i] > x[i - 1]))
+            return lg_fail(c, e, "%s must be > %s, the previous point's (%s must increase) (got %s)", ep,
+                           lg_fmt_num(x[i - 1], a, sizeof a), p->x_name, lg_fmt_num(x[i], b, sizeof b));
+        snprintf(ep, sizeof ep, "%s[%d] %s", kp, i, p->y_name);
+        if ((rc = lg_read_number(c, lg_at(config_setting_get_elem(e, 1), e), ep, &y[i])) ||
+            (rc = lg_check_range(c, e, ep, &p->y_range, y[i])))
+            return rc;
+    }
+    *(int *)(obj + p->count_offset) = n;
     return 0;
 }
 
@@ -815,7 +1166,9 @@ static void lg_apply_default(lgCtx *c, const lgKey *k, char *obj)
     case K_BOOL: *(bool *)(obj + k->offset) = k->def != 0.0; break;
     case K_ENUM: *(int *)(obj + k->offset) = (int)k->def; break;
     case K_GROUP: lg_walk(c, k->sub, NULL, "", obj + k->offset); break; /* defaults of its keys */
-    case K_LIST: *(int *)(obj + k->sub->count_offset) = 0; break;
+    case K_INT: *(int *)(obj + k->offset) = (int)k->def; break;
+    case K_LIST: *(int *)(obj + k->count_offset) = 0; break;
+    case K_PAIRS: *(int *)(obj + k->pairs->count_offset) = 0; break;
     default: break;
     }
 }
@@ -830,6 +1183,19 @@ static int lg_read_key(lgCtx *c, const lgKey *k, config_setting_t *s, const char
         if ((rc = lg_read_number(c, s, kp, &v)) || (rc = lg_check_range(c, s, kp, &k->range, v)))
             return rc;
         *(double *)(obj + k->offset) = v;
+        return 0;
+    }
+    case K_INT: {
+        long long v;
+        if (config_setting_type(s) == CONFIG_TYPE_INT)
+            v = config_setting_get_int(s);
+        else if (config_setting_type(s) == CONFIG_TYPE_INT64)
+            v = config_setting_get_int64(s);
+        else
+            return lg_fail(c, s, "%s must be an integer (got %s)", kp, lg_describe(s, got, sizeof got));
+        if ((rc = lg_check_range(c, s, kp, &k->range, (double)v)))
+            return rc;
+        *(int *)(obj + k->offset) = (int)v; /* the range keeps it within int */
         return 0;
     }
     case K_BOOL:
@@ -861,6 +1227,8 @@ static int lg_read_key(lgCtx *c, const lgKey *k, config_setting_t *s, const char
         return lg_walk(c, k->sub, s, kp, obj + k->offset);
     case K_LIST:
         return lg_walk_list(c, k, s, kp, obj);
+    case K_PAIRS:
+        return lg_read_pairs(c, k, s, kp, obj);
     case K_GEARS:
         return lg_walk_gears(c, s, kp, (lgModelDef *)obj);
     case K_OVERRIDE:
@@ -869,6 +1237,23 @@ static int lg_read_key(lgCtx *c, const lgKey *k, config_setting_t *s, const char
         return 0; /* merged into the model tree, validated there */
     }
     return 0;
+}
+
+/* "box, bump or ramp": the enum names whose bits are set in mask. */
+static void lg_mask_names(const char *const *names, unsigned mask, char *buf, size_t n)
+{
+    int count = 0, total = 0;
+    for (int i = 0; names[i]; i++)
+        total += (mask & BIT(i)) != 0;
+    buf[0] = '\0';
+    for (int i = 0; names[i]; i++) {
+        if (!(mask & BIT(i)))
+            continue;
+        count++;
+        if (count > 1)
+            strncat(buf, count == total ? " or " : ", ", n - strlen(buf) - 1);
+        strncat(buf, names[i], n - strlen(buf) - 1);
+    }
 }
 
 /* Reads group `grp` (NULL: an absent optional group, only defaults apply)
@@ -887,13 +1272,15 @@ static int lg_walk(lgCtx *c, const lgSchema *sc, config_setting_t *grp, const ch
         if (k->when) {
             const lgKey *sel = lg_find_key(sc, k->when);
             int v = *(int *)(obj + sel->offset);
-            if (v != k->when_value) {
+            char which[96];
+            lg_mask_names(sel->names, k->when_mask, which, sizeof which);
+            if (!(k->when_mask & BIT(v))) {
                 if (s)
-                    return lg_fail(c, s, "%s is only used by %s = %s (%s is %s)", kp, sel->name,
-                                   sel->names[k->when_value], sel->name, sel->names[v]);
+                    return lg_fail(c, s, "%s is only used by %s = %s (%s is %s)", kp, sel->name, which, sel->name,
+                                   sel->names[v]);
                 continue;
             }
-            snprintf(need, sizeof need, " (needed by %s = %s)", sel->name, sel->names[k->when_value]);
+            snprintf(need, sizeof need, " (needed by %s = %s)", sel->name, which);
         }
         if (s) {
             if ((rc = lg_read_key(c, k, s, kp, obj)))
@@ -1016,8 +1403,18 @@ static int lg_set_leaf(lgCtx *c, config_setting_t *grp, const lgKey *k, const ch
                        const char *shown)
 {
     double num = 0.0, vec[3] = {0, 0, 0};
+    long long inum = 0;
     int type;
     switch (k->kind) {
+    case K_INT: {
+        char *end;
+        errno = 0;
+        inum = strtoll(value, &end, 10);
+        if (end == value || *end || errno)
+            return lg_fail_text(c, NULL, "--set %s: %s must be an integer (got \"%s\")", set, shown, value);
+        type = CONFIG_TYPE_INT64;
+        break;
+    }
     case K_NUM: {
         char *end;
         num = strtod(value, &end);
@@ -1051,6 +1448,7 @@ static int lg_set_leaf(lgCtx *c, config_setting_t *grp, const lgKey *k, const ch
     config_setting_set_hook(s, o);
     switch (type) {
     case CONFIG_TYPE_FLOAT: config_setting_set_float(s, num); break;
+    case CONFIG_TYPE_INT64: config_setting_set_int64(s, inum); break;
     case CONFIG_TYPE_BOOL: config_setting_set_bool(s, value[0] == 't'); break;
     case CONFIG_TYPE_ARRAY:
         for (int i = 0; i < 3; i++)
@@ -1122,7 +1520,11 @@ static int lg_apply_set(lgCtx *c, config_t *cfg, const lgSchema *root, const cha
                 return lg_fail_text(c, NULL, "--set %s: unknown key '%s' in %s%s", set, comp, parent, hint);
             return lg_fail_text(c, NULL, "--set %s: unknown key '%s'%s", set, comp, hint);
         }
-        if (k->kind == K_LIST || k->kind == K_OVERRIDE)
+        if (k->kind == K_LIST || k->kind == K_PAIRS)
+            return lg_fail_text(c, NULL, "--set %s: %s is a list and cannot be set with --set (lists such as "
+                                "contact_points, obstacles, patches, deck motions and schedules are given in the file)",
+                                set, shown);
+        if (k->kind == K_OVERRIDE)
             return lg_fail_text(c, NULL, "--set %s: %s cannot be set with --set", set, shown);
         if (k->kind == K_GROUP || k->kind == K_GEARS) {
             if (last)
@@ -1226,16 +1628,7 @@ int lg_config_load_model(const char *model_path, lgModelDef *out, lgError *err)
 /* The model path is relative to the scenario file's folder. */
 static int lg_model_path(lgCtx *c, const char *scenario_path, const config_setting_t *ms, char *out)
 {
-    const char *model = config_setting_get_string(ms);
-    const char *slash = strrchr(scenario_path, '/');
-    int n;
-    if (model[0] == '/' || !slash)
-        n = snprintf(out, LG_PATH_MAX, "%s", model);
-    else
-        n = snprintf(out, LG_PATH_MAX, "%.*s/%s", (int)(slash - scenario_path), scenario_path, model);
-    if (n < 0 || n >= LG_PATH_MAX)
-        return lg_fail(c, ms, "model path too long (at most %d characters)", LG_PATH_MAX - 1);
-    return 0;
+    return lg_resolve_path(c, scenario_path, ms, "model", out);
 }
 
 int lg_config_load_scenario(const char *scenario_path, const char *const *sets, int set_count, lgScenarioDef *out,
@@ -1282,6 +1675,11 @@ int lg_config_load_scenario(const char *scenario_path, const char *const *sets, 
                          out->drop_test.gear, model_path,
                          lg_suggest(out->drop_test.gear, names, (size_t)out->model.gear_count, hint, sizeof hint));
         }
+    }
+    if (!rc && out->arresting.present && !out->model.hook.present) {
+        c.file = scenario_path;
+        rc = lg_fail(&c, config_lookup(&scn, "arresting_gear"),
+                     "arresting_gear needs a model with a hook (model %s has no hook group)", model_path);
     }
 done:
     if (!rc && c.oom)
