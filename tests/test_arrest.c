@@ -37,16 +37,18 @@ static void test_values(void **state)
 {
     (void)state;
     lgArrestingDef a = test_gear();
-    ASSERT_NEAR(lg_arrest_force_n(&a, 2.5, 0.0), 0.25e6, 1e-6);          /* on the ramp */
+    ASSERT_NEAR(lg_arrest_force_n(&a, 2.5, 1.0), 0.25e6 + 5000.0, 1e-6);  /* on the ramp */
     ASSERT_NEAR(lg_arrest_force_n(&a, 5.0, 60.0), 0.5e6 + 5000.0 * 60.0, 1e-6);
-    ASSERT_NEAR(lg_arrest_force_n(&a, 10.0, 0.0), 1.0e6, 1e-6);          /* end of the rise */
+    ASSERT_NEAR(lg_arrest_force_n(&a, 10.0, 2.0), 1.0e6 + 1.0e4, 1e-6);  /* end of the rise */
     ASSERT_NEAR(lg_arrest_force_n(&a, 60.0, 20.0), 1.0e6 + 1.0e5, 1e-6); /* plateau + damping */
-    ASSERT_NEAR(lg_arrest_force_n(&a, 150.0, 0.0), 1.0e6, 1e-6);         /* past max runout: law not capped */
-    /* damping only resists pay-out: a rebounding aircraft gets the spring part only */
-    ASSERT_NEAR(lg_arrest_force_n(&a, 60.0, -3.0), 1.0e6, 1e-6);
+    ASSERT_NEAR(lg_arrest_force_n(&a, 150.0, 1.0), 1.0e6 + 5000.0, 1e-6); /* past max runout: law not capped */
+    /* the engine absorbs pay-out only: fading below 1 m/s, nothing at rest or rolling back */
+    ASSERT_NEAR(lg_arrest_force_n(&a, 60.0, 0.5), 0.5e6 + 2500.0, 1e-6);
+    ASSERT_NEAR(lg_arrest_force_n(&a, 60.0, 0.0), 0.0, 0.0);
+    ASSERT_NEAR(lg_arrest_force_n(&a, 60.0, -3.0), 0.0, 0.0);
     /* rise 0: the plateau at once */
     a.rise_m = 0.0;
-    ASSERT_NEAR(lg_arrest_force_n(&a, 1e-3, 0.0), 1.0e6, 1e-6);
+    ASSERT_NEAR(lg_arrest_force_n(&a, 1e-3, 1.0), 1.0e6 + 5000.0, 1e-6);
 }
 
 static void test_zero_before_engagement(void **state)

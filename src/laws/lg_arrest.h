@@ -17,10 +17,14 @@
 
 #include "../model/lg_model.h"
 
+/* Pay-out speed below which the engine's force fades to zero. */
+#define LG_ARREST_PAYOUT_MPS 1.0
+
 /* Magnitude of the retarding force (N, >= 0):
- *   F = plateau_n * min(1, runout/rise_m) + damping_nspm * max(rate, 0)
- * for runout_m > 0, and 0 for runout_m <= 0 (not yet pulling). rise_m <= 0
- * means the plateau is reached at once. */
+ *   F = plateau_n * min(1, runout/rise_m) * min(1, rate/LG_ARREST_PAYOUT_MPS)
+ *       + damping_nspm * rate          for rate > 0 (cable paying out),
+ * 0 for rate <= 0 (the engine absorbs energy, it does not pull back) and for
+ * runout_m <= 0 (not yet pulling). rise_m <= 0: the plateau at once. */
 double lg_arrest_force_n(const lgArrestingDef *a, double runout_m, double runout_rate_mps);
 
 #endif

@@ -734,6 +734,7 @@ static const lgSchema lg_airframe_schema = SCHEMA(lg_airframe_keys, NULL);
 #define T lgHookDef
 static const lgKey lg_hook_keys[] = {
     VEC("point_m", "m", REQ, point_m),
+    VEC("pivot_m", "m", REQ, pivot_m),
 };
 #undef T
 static const lgSchema lg_hook_schema = SCHEMA(lg_hook_keys, lg_check_hook);

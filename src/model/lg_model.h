@@ -159,10 +159,14 @@ typedef struct lgAirframeDef {
     lgContactPointDef contact_points[LG_MAX_CONTACT_POINTS];
 } lgAirframeDef;
 
-/* Tailhook: the point on the airframe that catches the cross-deck pendant. */
+/* Tailhook: an arm pivoted on the airframe whose point catches the
+ * cross-deck pendant. The arm is free to swing, so it trails along the
+ * cable: the cable tension reaches the airframe at the pivot, directed at
+ * the point where the pendant was caught. */
 typedef struct lgHookDef {
     bool present;
-    double point_m[3];               /* hook point, body axes */
+    double point_m[3];               /* hook point (extended), body axes */
+    double pivot_m[3];               /* arm pivot on the airframe, body axes */
 } lgHookDef;
 
 typedef struct lgModelDef {

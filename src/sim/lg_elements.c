@@ -269,8 +269,12 @@ static void hook_apply(lgElement *e, lgSim *sim)
         return;
     h->runout_m = hook_d.x - a->pendant_x_m;
     h->force_n = lg_arrest_force_n(a, h->runout_m, h->runout_rate_mps);
-    lgVec3 f = lg_body_to_world_dir(sim->deck, lg_v3(-h->force_n, 0, 0));
-    add_force_at(sim->airframe, f, hook_w);
+    /* the arm trails along the cable: tension at the pivot, toward the catch point on the deck */
+    lgVec3 pivot_w = lg_body_point_world(sim->airframe, lg_v3_from(sim->def.model.hook.pivot_m));
+    lgVec3 pivot_d = lg_world_to_deck_point(sim, pivot_w);
+    lgVec3 toward = lg_v3_unit(lg_v3_sub(lg_v3(a->pendant_x_m, pivot_d.y, 0.0), pivot_d));
+    lgVec3 f = lg_body_to_world_dir(sim->deck, lg_v3_scale(toward, h->force_n));
+    add_force_at(sim->airframe, f, pivot_w);
     h->peak_force_n = fmax(h->peak_force_n, h->force_n);
     h->max_runout_m = fmax(h->max_runout_m, h->runout_m);
 }

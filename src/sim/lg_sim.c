@@ -1,5 +1,7 @@
 /* lg_sim.c - the public API: create from files, step, run, read results. */
 #include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -16,10 +18,30 @@ static const double k_step_safety = 0.8;
 
 static int ode_users = 0;
 
+/* ODE reports a state it cannot integrate (a NaN quaternion, say) through
+ * its error and debug handlers and then aborts the process. The step loop
+ * catches that here and turns it into exit 3 naming the time; the world is
+ * abandoned (no further step is made on it). */
+static jmp_buf *ode_trap = NULL;
+static char ode_message[512];
+
+static void ode_failure(int errnum, const char *msg, va_list ap)
+{
+    (void)errnum;
+    vsnprintf(ode_message, sizeof ode_message, msg, ap);
+    if (ode_trap)
+        longjmp(*ode_trap, 1);
+    fprintf(stderr, "ODE: %s\n", ode_message);
+    abort();
+}
+
 static void ode_acquire(void)
 {
-    if (ode_users++ == 0)
+    if (ode_users++ == 0) {
         dInitODE2(0);
+        dSetErrorHandler(ode_failure);
+        dSetDebugHandler(ode_failure);
+    }
 }
 
 static void ode_release(void)
@@ -171,7 +193,17 @@ static int step_once(lgSim *sim, lgError *err)
         sim->elements[i]->cls->apply(sim->elements[i], sim);
     if (sim->timeseries_file && sim->steps % sim->sample_every_steps == 0)
         lg_output_sample(sim);
+    jmp_buf trap;
+    if (setjmp(trap)) {
+        ode_trap = NULL;
+        snprintf(err->message, sizeof err->message, "t=%.4f s: ode: the integration failed (%s)", sim->t_s,
+                 ode_message);
+        sim->finished = true;
+        return LG_OUT_OF_RANGE;
+    }
+    ode_trap = &trap;
     dWorldStep(sim->world, sim->def.dt_s);
+    ode_trap = NULL;
     sim->t_s = (double)(++sim->steps) * sim->def.dt_s; /* no drift from summing dt */
     lgVec3 v = lg_v3_ode(dBodyGetLinearVel(sim->airframe));
     lgVec3 w = lg_world_to_body_dir(sim->airframe, lg_v3_ode(dBodyGetAngularVel(sim->airframe)));
