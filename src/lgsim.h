@@ -52,12 +52,24 @@ typedef struct lgGearState {
     double tyre_normal_n, tyre_longitudinal_n, tyre_lateral_n;
     double slip_ratio;
     double wheel_speed_radps;
+    double steer_angle_deg;     /* swivel angle, + wheel to the right; 0 without a swivel */
+    double brake_pressure_pa;
     bool in_contact;
     bool collapsed;
 } lgGearState;
 
 int lg_sim_gear_count(const lgSim *sim);
 void lg_sim_gear_state(const lgSim *sim, int gear_index, lgGearState *out);
+
+/* The airframe's state (earth axes x along the runway, y right, z down). */
+typedef struct lgAirframeState {
+    double position_m[3], velocity_mps[3];
+    double roll_deg, pitch_deg, yaw_deg;
+    double rates_dps[3];        /* body rates p, q, r */
+    double deck_height_m;       /* height of the CG above the deck */
+} lgAirframeState;
+
+void lg_sim_airframe_state(const lgSim *sim, lgAirframeState *out);
 
 /* Per-gear figures of the run so far (those of summary.json). */
 typedef struct lgGearSummary {
@@ -70,8 +82,19 @@ typedef struct lgGearSummary {
     double peak_actuator_force_n, peak_oleo_force_n;
     double oleo_energy_j, tyre_energy_j, input_energy_j; /* drop-test energy balance */
     double shock_absorber_efficiency;
+    double slip_in_band_fraction;       /* braked time with the slip within 0.08 of the anti-skid target */
     bool collapsed;
 } lgGearSummary;
+
+/* Run figures of summary.json. Distances in deck axes; NAN where not reached. */
+typedef struct lgRunSummary {
+    double distance_m, stopping_distance_m, stop_s, final_speed_mps;
+    double displacement_m, horizontal_displacement_m;
+    bool hook_engaged;
+    double hook_max_runout_m, hook_peak_force_n;
+} lgRunSummary;
+
+void lg_sim_run_summary(const lgSim *sim, lgRunSummary *out);
 
 void lg_sim_gear_summary(const lgSim *sim, int gear_index, lgGearSummary *out);
 /* "duration", "belly_strike" or "stopped" */

@@ -148,12 +148,13 @@ static void test_antiskid_integrator(void **state)
     st.pressure_fraction_limit = 0.6;
     double cmd = lg_antiskid_command(&st, &c, 1.0, v * (1.0 - 0.2), v, dt);
     ASSERT_NEAR(st.pressure_fraction_limit, 0.6 - 0.008, 1e-12);
-    ASSERT_NEAR(cmd, 0.592, 1e-12);
+    /* plus the proportional part: 3 x (0.12 - 0.2) = -0.24 */
+    ASSERT_NEAR(cmd, 0.592 - LG_ANTISKID_PROPORTIONAL * 0.08, 1e-12);
     assert_false(st.skid);
     /* slip 0.02 < target: rises by 10 * 0.10 * 0.01 = 0.01 */
     cmd = lg_antiskid_command(&st, &c, 1.0, v * (1.0 - 0.02), v, dt);
     ASSERT_NEAR(st.pressure_fraction_limit, 0.602, 1e-12);
-    ASSERT_NEAR(cmd, 0.602, 1e-12);
+    ASSERT_NEAR(cmd, 0.602 + LG_ANTISKID_PROPORTIONAL * 0.10, 1e-12);
     /* the command never exceeds the pedal */
     cmd = lg_antiskid_command(&st, &c, 0.25, v * (1.0 - 0.02), v, dt);
     ASSERT_NEAR(cmd, 0.25, 0.0);
@@ -199,7 +200,7 @@ static void test_antiskid_skid_dump(void **state)
     cmd = lg_antiskid_command(&st, &c, 1.0, v * 0.8, v, dt);
     assert_true(st.skid);
     ASSERT_NEAR(st.pressure_fraction_limit, 0.4 - 0.0008, 1e-12);
-    ASSERT_NEAR(cmd, 0.4 - 0.0008, 1e-12);
+    ASSERT_NEAR(cmd, 0.4 - 0.0008 - LG_ANTISKID_PROPORTIONAL * 0.08, 1e-12);
     /* a second excursion past release in the same skid: dumped, not cut again */
     double before = st.pressure_fraction_limit;
     ASSERT_NEAR(lg_antiskid_command(&st, &c, 1.0, v * 0.6, v, dt), 0.0, 0.0);

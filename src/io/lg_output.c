@@ -330,22 +330,21 @@ static int write_summary(const lgSim *sim, const char *path)
                 g.max_stroke_m, g.oleo_energy_j + g.tyre_energy_j, g.oleo_energy_j, g.tyre_energy_j, g.input_energy_j,
                 g.shock_absorber_efficiency);
     }
-    lgVec3 pos = lg_v3_ode(dBodyGetPosition(sim->airframe));
-    lgVec3 moved = lg_v3_sub(pos, sim->initial_position_w);
-    lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(sim->airframe)), lg_point_velocity(sim->deck, pos));
-    fprintf(f, "  \"distance_m\": %.9g,\n  \"stopping_distance_m\": ", sim->distance_m);
-    json_number_or_null(f, sim->brake_start_s >= 0.0, sim->distance_m - sim->brake_start_distance_m);
+    lgRunSummary run;
+    lg_sim_run_summary(sim, &run);
+    fprintf(f, "  \"distance_m\": %.9g,\n  \"stopping_distance_m\": ", run.distance_m);
+    json_number_or_null(f, isfinite(run.stopping_distance_m), run.stopping_distance_m);
     fprintf(f, ",\n  \"brake_start_s\": ");
     json_number_or_null(f, sim->brake_start_s >= 0.0, sim->brake_start_s);
     fprintf(f, ",\n  \"stop_s\": ");
-    json_number_or_null(f, sim->stop_s >= 0.0, sim->stop_s);
+    json_number_or_null(f, isfinite(run.stop_s), run.stop_s);
     fprintf(f, ",\n  \"final_speed_mps\": %.9g,\n  \"displacement_m\": %.9g,\n  \"horizontal_displacement_m\": %.9g,\n",
-            lg_v3_len(v), lg_v3_len(moved), hypot(moved.x, moved.y));
+            run.final_speed_mps, run.displacement_m, run.horizontal_displacement_m);
     if (sim->def.arresting.present) {
-        fprintf(f, "  \"hook\": {\"engaged\": %s, \"engage_s\": ", sim->hook.engaged ? "true" : "false");
-        json_number_or_null(f, sim->hook.engaged, sim->hook.engage_s);
-        fprintf(f, ", \"max_runout_m\": %.9g, \"peak_force_n\": %.9g},\n", sim->hook.max_runout_m,
-                sim->hook.peak_force_n);
+        fprintf(f, "  \"hook\": {\"engaged\": %s, \"engage_s\": ", run.hook_engaged ? "true" : "false");
+        json_number_or_null(f, run.hook_engaged, sim->hook.engage_s);
+        fprintf(f, ", \"max_runout_m\": %.9g, \"peak_force_n\": %.9g},\n", run.hook_max_runout_m,
+                run.hook_peak_force_n);
     }
     fprintf(f, "  \"gears\": {");
     for (int i = 0; i < sim->gear_count; i++) {
@@ -365,9 +364,12 @@ static int write_summary(const lgSim *sim, const char *path)
                 r->oleo_energy_j, r->bearing_preload_n, r->max_tyre_deflection_m, g->knee_offset_deg,
                 r->collapsed ? "true" : "false");
         json_number_or_null(f, r->collapsed, r->collapse_s);
-        if (g->def->brake.present)
+        if (g->def->brake.present) {
+            lgGearSummary gs;
+            lg_sim_gear_summary(sim, i, &gs);
             fprintf(f, ", \"braked_time_s\": %.9g, \"slip_in_band_fraction\": %.6g", g->braked_time_s,
-                    g->braked_time_s > 0.0 ? g->in_band_time_s / g->braked_time_s : 0.0);
+                    gs.slip_in_band_fraction);
+        }
         fprintf(f, "}");
     }
     fprintf(f, "\n  }\n}\n");

@@ -52,9 +52,12 @@ double lg_antiskid_command(lgAntiSkidState *st, const lgBrakingDef *cfg, double 
     }
     if (slip < cfg->target_slip)
         st->skid = false; /* spun back up below the target: rearm the dump */
-    double limit = st->pressure_fraction_limit + cfg->gain_per_slip * (cfg->target_slip - slip) * dt_s;
+    double error = cfg->target_slip - slip;
+    double limit = st->pressure_fraction_limit + cfg->gain_per_slip * error * dt_s;
     st->pressure_fraction_limit = clamp(limit, 0.0, 1.0);
-    return fmin(pedal, st->pressure_fraction_limit);
+    /* proportional action on top of the integral: the wheel's slip itself
+     * integrates the torque imbalance, so integral action alone cycles */
+    return fmin(pedal, clamp(st->pressure_fraction_limit + LG_ANTISKID_PROPORTIONAL * error, 0.0, 1.0));
 }
 
 double lg_speed_reference_update(lgSpeedReference *r, const double *wheel_speeds_mps, int n, double dt_s)

@@ -19,6 +19,8 @@
 #define LG_ANTISKID_MIN_SPEED_MPS 3.0
 /* Slip denominator floor: slip = (Vref - wR) / max(Vref, this). */
 #define LG_ANTISKID_SLIP_SPEED_MPS 1.0
+/* Proportional gain: pressure fraction per unit slip error. */
+#define LG_ANTISKID_PROPORTIONAL 3.0
 /* Fraction of the pressure limit kept when a skid is detected. */
 #define LG_ANTISKID_DUMP_FACTOR 0.5
 

@@ -274,6 +274,8 @@ void lg_sim_gear_state(const lgSim *sim, int i, lgGearState *out)
         .tyre_lateral_n = now->tyre_lateral_n,
         .slip_ratio = now->slip_ratio,
         .wheel_speed_radps = now->wheel_speed_radps,
+        .steer_angle_deg = g->steer_angle_deg,
+        .brake_pressure_pa = g->brake_pressure_pa,
         .in_contact = now->tyre_normal_n > 0.0,
         .collapsed = g->results.collapsed,
     };
@@ -311,7 +313,45 @@ void lg_sim_gear_summary(const lgSim *sim, int i, lgGearSummary *out)
         .tyre_energy_j = r->tyre_energy_j,
         .input_energy_j = input,
         .shock_absorber_efficiency = eff,
+        .slip_in_band_fraction = g->braked_time_s > 0.0 ? g->in_band_time_s / g->braked_time_s : 0.0,
         .collapsed = r->collapsed,
+    };
+}
+
+void lg_sim_airframe_state(const lgSim *sim, lgAirframeState *out)
+{
+    dBodyID af = sim->airframe;
+    lgVec3 p = lg_v3_ode(dBodyGetPosition(af)), v = lg_v3_ode(dBodyGetLinearVel(af));
+    lgVec3 w = lg_world_to_body_dir(af, lg_v3_ode(dBodyGetAngularVel(af)));
+    double roll, pitch, yaw;
+    lg_airframe_euler(af, &roll, &pitch, &yaw);
+    const double deg = 180.0 / M_PI;
+    *out = (lgAirframeState){
+        .position_m = {p.x, p.y, p.z},
+        .velocity_mps = {v.x, v.y, v.z},
+        .roll_deg = roll * deg,
+        .pitch_deg = pitch * deg,
+        .yaw_deg = yaw * deg,
+        .rates_dps = {w.x * deg, w.y * deg, w.z * deg},
+        .deck_height_m = -lg_world_to_deck_point(sim, p).z,
+    };
+}
+
+void lg_sim_run_summary(const lgSim *sim, lgRunSummary *out)
+{
+    lgVec3 pos = lg_v3_ode(dBodyGetPosition(sim->airframe));
+    lgVec3 moved = lg_v3_sub(pos, sim->initial_position_w);
+    lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(sim->airframe)), lg_point_velocity(sim->deck, pos));
+    *out = (lgRunSummary){
+        .distance_m = sim->distance_m,
+        .stopping_distance_m = sim->brake_start_s >= 0.0 ? sim->distance_m - sim->brake_start_distance_m : NAN,
+        .stop_s = sim->stop_s >= 0.0 ? sim->stop_s : NAN,
+        .final_speed_mps = lg_v3_len(v),
+        .displacement_m = lg_v3_len(moved),
+        .horizontal_displacement_m = hypot(moved.x, moved.y),
+        .hook_engaged = sim->hook.engaged,
+        .hook_max_runout_m = sim->hook.max_runout_m,
+        .hook_peak_force_n = sim->hook.peak_force_n,
     };
 }
 
