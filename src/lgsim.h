@@ -67,6 +67,7 @@ typedef struct lgAirframeState {
     double roll_deg, pitch_deg, yaw_deg;
     double rates_dps[3];        /* body rates p, q, r */
     double deck_height_m;       /* height of the CG above the deck */
+    double deck_up_speed_mps;   /* vertical speed (+ up) of the deck point below the CG */
 } lgAirframeState;
 
 void lg_sim_airframe_state(const lgSim *sim, lgAirframeState *out);

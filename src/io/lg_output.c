@@ -87,7 +87,8 @@ static void timeseries_row(lgSim *sim, FILE *f, lgPass pass)
     put(f, pass, "airframe", "lift_n", sim->lift_n);
     /* the deck: its motion and the vertical speed (+ up) of the deck point below the CG */
     const lgDeckPose *dp = &sim->deck_pose;
-    lgVec3 below = lg_body_point_world(sim->deck, lg_v3(lg_world_to_deck_point(sim, x).x, lg_world_to_deck_point(sim, x).y, 0.0));
+    lgVec3 x_deck = lg_world_to_deck_point(sim, x);
+    lgVec3 below = lg_body_point_world(sim->deck, lg_v3(x_deck.x, x_deck.y, 0.0));
     put(f, pass, "deck", "heave_m", dp->heave_m);
     put(f, pass, "deck", "pitch_deg", dp->pitch_deg);
     put(f, pass, "deck", "roll_deg", dp->roll_deg);

@@ -5,7 +5,7 @@
 
 #include "lg_sim_internal.h"
 
-/* The airframe counts as stopped below this speed relative to the deck. */
+/* The airframe counts as stopped below this ground speed relative to the deck. */
 static const double k_at_rest_mps = 0.05;
 
 lgVec3 lg_v3_ode(const dReal *v) { return lg_v3(v[0], v[1], v[2]); }
@@ -96,7 +96,7 @@ static void update_rollout(lgSim *sim)
         sim->brake_start_s = sim->t_s;
         sim->brake_start_distance_m = sim->distance_m;
     }
-    if (on_ground && sim->stop_s < 0.0 && lg_v3_len(v) < k_at_rest_mps && sim->t_s > 0.5)
+    if (on_ground && sim->stop_s < 0.0 && ground_speed < k_at_rest_mps && sim->t_s > 0.5)
         sim->stop_s = sim->t_s;
 }
 

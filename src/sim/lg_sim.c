@@ -326,6 +326,8 @@ void lg_sim_airframe_state(const lgSim *sim, lgAirframeState *out)
     double roll, pitch, yaw;
     lg_airframe_euler(af, &roll, &pitch, &yaw);
     const double deg = 180.0 / M_PI;
+    lgVec3 p_deck = lg_world_to_deck_point(sim, p);
+    lgVec3 below = lg_body_point_world(sim->deck, lg_v3(p_deck.x, p_deck.y, 0.0));
     *out = (lgAirframeState){
         .position_m = {p.x, p.y, p.z},
         .velocity_mps = {v.x, v.y, v.z},
@@ -333,7 +335,8 @@ void lg_sim_airframe_state(const lgSim *sim, lgAirframeState *out)
         .pitch_deg = pitch * deg,
         .yaw_deg = yaw * deg,
         .rates_dps = {w.x * deg, w.y * deg, w.z * deg},
-        .deck_height_m = -lg_world_to_deck_point(sim, p).z,
+        .deck_height_m = -p_deck.z,
+        .deck_up_speed_mps = -lg_point_velocity(sim->deck, below).z,
     };
 }
 
