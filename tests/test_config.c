@@ -613,12 +613,15 @@ static void test_carrier_errors(void **state)
     make_carrier_case("fork_inertia_kgm2 = 0.4;", "fork_inertia_kgm2 = 0;", NULL, NULL);
     expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_carrier_model, line_of(tmp_carrier_model, "fork_inertia"),
                  "gears.nose.steering.fork_inertia_kgm2 must be > 0 (got 0)", NULL);
-    make_carrier_case("hook = { point_m = [-6.0, 0.0, 1.1]; };", "hook = { };", NULL, NULL);
+    make_carrier_case("hook = { point_m = [-6.0, 0.0, 1.1]; pivot_m = [-4.5, 0.0, 0.6]; };", "hook = { pivot_m = [-4.5, 0.0, 0.6]; };", NULL, NULL);
     expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_carrier_model, line_of(tmp_carrier_model, "hook = {"),
                  "hook: missing required key 'point_m' (m)", NULL);
     make_carrier_case("point_m = [-6.0, 0.0, 1.1];", "point_m = [-6.0, 0.0];", NULL, NULL);
     expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_carrier_model, line_of(tmp_carrier_model, "point_m"),
                  "hook.point_m must be a vector of 3 numbers", NULL);
+    make_carrier_case(" pivot_m = [-4.5, 0.0, 0.6];", "", NULL, NULL);
+    expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_carrier_model, line_of(tmp_carrier_model, "hook = {"),
+                 "hook: missing required key 'pivot_m' (m)", NULL);
 
     /* ---- scenario ---- */
     make_carrier_case(NULL, NULL, "side_force_n = -1500;", "side_force_n = 1e999;");
@@ -797,15 +800,15 @@ static void test_carrier_errors(void **state)
     make_carrier_case(NULL, NULL, "plateau_n = 4.0e5;", "plateau_n = 0.0;");
     expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_scenario, line_of(tmp_scenario, "plateau_n"),
                  "arresting_gear.plateau_n must be > 0 (got 0)", NULL);
-    make_carrier_case("hook = { point_m = [-6.0, 0.0, 1.1]; };", "", NULL, NULL);
+    make_carrier_case("hook = { point_m = [-6.0, 0.0, 1.1]; pivot_m = [-4.5, 0.0, 0.6]; };", "", NULL, NULL);
     char want[256];
     snprintf(want, sizeof want, "arresting_gear needs a model with a hook (model %s has no hook group)",
              tmp_carrier_model);
     expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_scenario, line_of(tmp_scenario, "arresting_gear = {"), want,
                  NULL);
     /* the hook may come from model_override */
-    make_carrier_case("hook = { point_m = [-6.0, 0.0, 1.1]; };", "", "stop_when_stopped = true;",
-                      "stop_when_stopped = true;\nmodel_override = { hook = { point_m = [-5.0, 0.0, 1.0]; }; };");
+    make_carrier_case("hook = { point_m = [-6.0, 0.0, 1.1]; pivot_m = [-4.5, 0.0, 0.6]; };", "", "stop_when_stopped = true;",
+                      "stop_when_stopped = true;\nmodel_override = { hook = { point_m = [-5.0, 0.0, 1.0]; pivot_m = [-4.0, 0.0, 0.5]; }; };");
     int rc = load_tmp(NULL, 0, &sd, &err);
     if (rc)
         print_error("%s\n", err.message);
