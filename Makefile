@@ -75,7 +75,8 @@ demo: deps
 # Tests run from the repository root; each binary prints cmocka's summary.
 test: deps
 	$(MAKE) --no-print-directory $(TEST_BIN) $(BUILD)/lgsim
-	@fail=0; for t in $(TEST_BIN); do echo "== $$t"; LGSIM_BIN=./$(BUILD)/lgsim ./$$t || fail=1; done; \
+	@fail=0; for t in $(TEST_BIN); do echo "== $$t"; LSAN_OPTIONS=suppressions=$(CURDIR)/.ci/lsan.supp \
+	  LGSIM_BIN=./$(BUILD)/lgsim ./$$t || fail=1; done; \
 	if [ $$fail = 0 ]; then echo "ALL TESTS PASSED"; else echo "SOME TESTS FAILED"; exit 1; fi
 
 bench: deps
