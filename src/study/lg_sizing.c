@@ -186,6 +186,7 @@ static int run_trials(const lgSizeArgs *a, lgTrial *t, int n, int first_index)
             j->argv[k++] = strdup("--set");
             j->argv[k++] = strdup(force_set);
             j->argv[k++] = strdup("--quiet");
+            j->argv[k++] = strdup("--no-plots");
             snprintf(j->stderr_path, sizeof j->stderr_path, "%.4000s/stderr.txt", dir);
         }
     }

@@ -349,6 +349,7 @@ static int case_argv(const lgSweepArgs *a, const char *dir, char sets[][LG_STUDY
         argv[n++] = sets[k];
     }
     argv[n++] = "--quiet";
+    argv[n++] = "--no-plots"; /* plots per case are wasted work in a study */
     argv[n] = NULL;
     return n;
 }
