@@ -157,14 +157,15 @@ static void check_convergence(const char *scenario, double dt, const char *gear_
 }
 
 /* Peak stroke and bearing load agree within 3% at dt and dt/4, at the
- * scenarios' own dt (0.5 ms). */
+ * scenarios' own dt (1 ms: at 2 ms the one-wheel 100 kN bearing load is 4% off). */
 static void test_step_size_convergence(void **state)
 {
     (void)state;
-    check_convergence("scenarios/hl20_two_wheel.cfg", 0.0005, "left_main");
-    check_convergence("scenarios/hl20_two_wheel.cfg", 0.0005, "nose");
-    check_convergence("scenarios/hl20_one_wheel_100kN.cfg", 0.0005, "left_main");
-    check_convergence("scenarios/drop_test.cfg", 0.0005, "left_main");
+    check_convergence("scenarios/hl20_two_wheel.cfg", 0.001, "left_main");
+    check_convergence("scenarios/hl20_two_wheel.cfg", 0.001, "nose");
+    check_convergence("scenarios/hl20_one_wheel_100kN.cfg", 0.001, "left_main");
+    check_convergence("scenarios/hl20_one_wheel_10kN.cfg", 0.001, "left_main");
+    check_convergence("scenarios/drop_test.cfg", 0.001, "left_main");
 }
 
 /* A step too large for the tyre and oleo on the unsprung mass is refused

@@ -76,7 +76,7 @@ static int find_key_line(const char *path, const char *key)
 
 /* Largest stable step of the stiffest explicit elements: each gear's
  * unsprung mass between its tyre and its oleo, and in the bottom-out stop. */
-static double largest_stable_step(const lgSim *sim, const char **element)
+static double largest_stable_step(const lgSim *sim, int *limiting_gear)
 {
     double best = INFINITY;
     double rate = fmax(sim->def.initial.sink_rate_mps, 1.0) * 1.5;
@@ -91,7 +91,7 @@ static double largest_stable_step(const lgSim *sim, const char **element)
         double h = k_step_safety * fmin(h_travel, h_stop);
         if (h < best) {
             best = h;
-            *element = g->def->name;
+            *limiting_gear = i;
         }
     }
     return best;
@@ -121,8 +121,8 @@ lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set
         lg_sim_destroy(sim);
         return NULL;
     }
-    const char *element = "";
-    double h_max = largest_stable_step(sim, &element);
+    int limiting = 0;
+    double h_max = largest_stable_step(sim, &limiting);
     if (sim->def.dt_s > h_max) {
         /* quote the limit rounded down to 3 digits, so the quoted value runs */
         double unit = pow(10.0, floor(log10(h_max)) - 2.0);
@@ -130,8 +130,8 @@ lgSim *lg_sim_create(const char *scenario_path, const char *const *sets, int set
         snprintf(err->message, sizeof err->message,
                  "%s:%d: dt_s = %g s is too large for gears.%s (tyre and oleo on the %.0f kg unsprung mass): "
                  "the largest stable step is %.3g s",
-                 scenario_path, find_key_line(scenario_path, "dt_s"), sim->def.dt_s, element,
-                 sim->gears[0].unsprung_mass_kg, h_max);
+                 scenario_path, find_key_line(scenario_path, "dt_s"), sim->def.dt_s, sim->gears[limiting].def->name,
+                 sim->gears[limiting].unsprung_mass_kg, h_max);
         lg_sim_destroy(sim);
         return NULL;
     }
