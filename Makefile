@@ -23,7 +23,7 @@ TEST_LDLIBS   = -lcmocka
 
 DEB_PACKAGES = pkg-config libode-dev libccd-dev libcmocka-dev libpng-dev libconfig-dev libosmesa6-dev libcairo2-dev
 
-LIB_SRC    = $(wildcard src/laws/*.c src/model/*.c src/sim/*.c src/io/*.c src/geom/*.c src/study/*.c)
+LIB_SRC    = $(wildcard src/laws/*.c src/model/*.c src/sim/*.c src/io/*.c src/geom/*.c src/util/*.c src/study/*.c)
 LIB_OBJ    = $(LIB_SRC:%.c=$(BUILD)/%.o)
 RENDER_SRC = $(wildcard render/*.c)
 RENDER_OBJ = $(RENDER_SRC:%.c=$(BUILD)/%.o)

@@ -10,13 +10,7 @@
 
 #include "laws/lg_arrest.h"
 
-#define ASSERT_NEAR(a, b, tol)                                                                     \
-    do {                                                                                           \
-        double a_ = (a), b_ = (b), t_ = (tol);                                                     \
-        if (!(fabs(a_ - b_) <= t_))                                                                \
-            print_error("%s = %.17g, expected %.17g (tol %g)\n", #a, a_, b_, t_);                  \
-        assert_true(fabs(a_ - b_) <= t_);                                                          \
-    } while (0)
+#include "lg_test.h"
 
 /* Mk 7-like: 1 MN plateau reached after 10 m, 5 kN s/m damping, 100 m runout */
 static lgArrestingDef test_gear(void)

@@ -15,13 +15,7 @@
 #include "laws/lg_brake.h"
 #include "laws/lg_schedule.h"
 
-#define ASSERT_NEAR(a, b, tol)                                                                     \
-    do {                                                                                           \
-        double a_ = (a), b_ = (b), t_ = (tol);                                                     \
-        if (!(fabs(a_ - b_) <= t_))                                                                \
-            print_error("%s = %.17g, expected %.17g (tol %g)\n", #a, a_, b_, t_);                  \
-        assert_true(fabs(a_ - b_) <= t_);                                                          \
-    } while (0)
+#include "lg_test.h"
 
 /* test brake: 8 faces, 20 MPa at full pedal -> 40.3 kN m */
 static lgBrakeDef test_brake(void)

@@ -16,13 +16,7 @@
 
 #include "laws/lg_deck_motion.h"
 
-#define ASSERT_NEAR(a, b, tol)                                                                     \
-    do {                                                                                           \
-        double a_ = (a), b_ = (b), t_ = (tol);                                                     \
-        if (!(fabs(a_ - b_) <= t_))                                                                \
-            print_error("%s = %.17g, expected %.17g (tol %g)\n", #a, a_, b_, t_);                  \
-        assert_true(fabs(a_ - b_) <= t_);                                                          \
-    } while (0)
+#include "lg_test.h"
 
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)

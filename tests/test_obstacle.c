@@ -14,14 +14,7 @@
 
 #include "geom/lg_obstacle.h"
 
-/* Prints both values on failure; NaN always fails. */
-#define ASSERT_NEAR(a, b, tol)                                                                     \
-    do {                                                                                           \
-        double a_ = (a), b_ = (b), t_ = (tol);                                                     \
-        if (!(fabs(a_ - b_) <= t_))                                                                \
-            print_error("%s = %.17g, expected %.17g (tol %g)\n", #a, a_, b_, t_);                  \
-        assert_true(fabs(a_ - b_) <= t_);                                                          \
-    } while (0)
+#include "lg_test.h"
 #define ASSERT_VEC_NEAR(v, x, y, z, tol)                                                           \
     do {                                                                                           \
         ASSERT_NEAR((v)[0], x, tol);                                                               \

@@ -9,23 +9,9 @@
 #include <sys/stat.h>
 
 #include "../sim/lg_sim_internal.h"
+#include "../util/lg_fs.h"
 
 #define RAD2DEG (180.0 / M_PI)
-
-static int mkdir_p(const char *path)
-{
-    char buf[LG_PATH_MAX];
-    snprintf(buf, sizeof buf, "%s", path);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = 0;
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-            return -1;
-        *p = '/';
-    }
-    return (mkdir(buf, 0777) != 0 && errno != EEXIST) ? -1 : 0;
-}
 
 static void join(char *out, size_t n, const char *dir, const char *file) { snprintf(out, n, "%s/%s", dir, file); }
 
@@ -263,7 +249,7 @@ int lg_output_open(lgSim *sim, const char *dir, lgError *err)
 {
     char path[LG_PATH_MAX + 32];
     snprintf(sim->out_dir, sizeof sim->out_dir, "%s", dir);
-    if (mkdir_p(dir) != 0) {
+    if (lg_mkdir_p(dir) != 0) {
         snprintf(err->message, sizeof err->message, "%s: cannot create the output directory: %s", dir, strerror(errno));
         return LG_BAD_INPUT;
     }

@@ -10,22 +10,10 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "../util/lg_fs.h"
 #include "lg_study_internal.h"
 
-int lg_study_mkdir_p(const char *path)
-{
-    char buf[LG_STUDY_PATH_MAX];
-    snprintf(buf, sizeof buf, "%s", path);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/')
-            continue;
-        *p = 0;
-        if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-            return -1;
-        *p = '/';
-    }
-    return (mkdir(buf, 0777) != 0 && errno != EEXIST) ? -1 : 0;
-}
+int lg_study_mkdir_p(const char *path) { return lg_mkdir_p(path); }
 
 bool lg_study_exists(const char *path)
 {
