@@ -125,6 +125,8 @@ static int list_bodies(const lgSim *sim, lgBodyRef *out)
     int n = 0;
     out[n].body = sim->airframe;
     snprintf(out[n++].name, sizeof out[0].name, "airframe");
+    out[n].body = sim->deck; /* the landing surface's pose: it moves on a ship */
+    snprintf(out[n++].name, sizeof out[0].name, "deck");
     for (int i = 0; i < sim->gear_count; i++) {
         const lgGear *g = &sim->gears[i];
         const char *parts[LG_GEAR_BODY_MAX];
@@ -140,7 +142,7 @@ static int list_bodies(const lgSim *sim, lgBodyRef *out)
 
 static void states_row(lgSim *sim, FILE *f, lgPass pass)
 {
-    lgBodyRef bodies[LG_GEAR_BODY_MAX * LG_MAX_GEARS + 1];
+    lgBodyRef bodies[LG_GEAR_BODY_MAX * LG_MAX_GEARS + 2];
     int n = list_bodies(sim, bodies);
     if (pass == pass_header)
         fprintf(f, "t_s");
@@ -190,8 +192,33 @@ static int write_scene(const lgSim *sim, const char *path)
         zmin = fmin(zmin, p[2]), zmax = fmax(zmax, p[2]);
     }
     fprintf(f, "{\"scenario\": \"%s\", \"model\": \"%s\",\n", sim->def.name, m->name);
-    fprintf(f, " \"surface\": {\"kind\": \"%s\", \"friction\": %.6g, \"height_m\": 0.0},\n",
-            sim->def.drop_test.enabled ? "platform" : "runway", sim->def.environment.surface_friction);
+    bool ship = sim->def.arresting.present || sim->def.deck.history_path[0];
+    for (int a = 0; a < lg_deck_axes; a++)
+        ship |= sim->def.deck.sinusoid_count[a] > 0;
+    fprintf(f, " \"surface\": {\"kind\": \"%s\", \"body\": \"deck\", \"friction\": %.6g, \"height_m\": 0.0},\n",
+            sim->def.drop_test.enabled ? "platform" : (ship ? "deck" : "runway"), sim->def.environment.surface_friction);
+    /* obstacles in deck axes, for drawing: their convex cross-sections (x, height) extruded across y */
+    fprintf(f, " \"obstacles\": [");
+    for (int i = 0; i < sim->obstacle_count; i++) {
+        const lgObstacleDef *o = &sim->def.obstacles[i];
+        const lgObstacle *ob = &sim->obstacles[i];
+        fprintf(f, "%s\n  {\"name\": \"%s\", \"y_min_m\": %.6g, \"y_max_m\": %.6g, \"section\": [", i ? "," : "", o->name,
+                ob->y_min_m, ob->y_max_m);
+        /* sample the top: 33 points across its length (bumps are arcs) */
+        double x0 = o->shape == lg_obstacle_box ? o->x_m - 0.5 * o->length_m : o->x_m;
+        double len = o->shape == lg_obstacle_profile ? o->profile_x_m[o->profile_count - 1] : o->length_m;
+        if (o->shape == lg_obstacle_profile)
+            x0 = o->x_m + o->profile_x_m[0], len -= o->profile_x_m[0];
+        if (o->shape == lg_obstacle_bump)
+            x0 = o->x_m - 0.5 * o->length_m;
+        for (int k = 0; k <= 32; k++) {
+            double x = x0 + len * k / 32.0;
+            double y = 0.5 * (ob->y_min_m + ob->y_max_m);
+            fprintf(f, "%s[%.6g, %.6g]", k ? ", " : "", x, lg_obstacle_height_at(ob, fmin(fmax(x, x0 + 1e-9), x0 + len - 1e-9), y));
+        }
+        fprintf(f, "]}");
+    }
+    fprintf(f, "],\n");
     fprintf(f, " \"airframe\": {\"body\": \"airframe\", \"length_m\": %.6g, \"span_m\": %.6g, \"height_m\": %.6g, "
                "\"nose_x_m\": %.6g, \"carriage\": %s},\n",
             xmax - xmin, 2.0 * ymax, fmax(zmax - zmin, 0.5) * 1.6, xmax, sim->def.drop_test.enabled ? "true" : "false");
