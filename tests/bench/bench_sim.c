@@ -45,6 +45,6 @@ int main(void)
         }
         printf("%-38s %10ld %12.1f %14.1f\n", scenarios[i], steps, 1e6 * best / (double)steps, sim_t / best);
     }
-    printf("(best of %d runs each; 0.5 ms physics step, 60 Hz host frames)\n", repeats);
+    printf("(best of %d runs each at the scenarios' own step, 60 Hz host frames, no file output)\n", repeats);
     return 0;
 }
