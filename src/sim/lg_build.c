@@ -378,8 +378,9 @@ int lg_build_world(lgSim *sim, lgError *err)
     }
     for (int i = 0; i < sc->obstacle_count; i++) {
         if (lg_obstacle_init(&sim->obstacles[i], &sc->obstacles[i]) != 0) {
-            snprintf(err->message, sizeof err->message, "%s: obstacles[%d] (%s): not a valid convex shape",
-                     sc->source_path, i, sc->obstacles[i].name);
+            const char *why = lg_obstacle_check(&sc->obstacles[i]);
+            snprintf(err->message, sizeof err->message, "%s: obstacles[%d] (%s): %s", sc->source_path, i,
+                     sc->obstacles[i].name, why ? why : "not a valid convex shape");
             return LG_BAD_INPUT;
         }
     }
