@@ -114,9 +114,14 @@ static void test_out_of_range(void **state)
 {
     (void)state;
     char args[600];
+    /* a good run first: its results and plots must not survive the failed one */
+    snprintf(args, sizeof args, "run scenarios/drop_test.cfg --out '%s' --quiet", out_dir);
+    assert_int_equal(lgsim(args), 0);
+    assert_true(exists(out_dir, "plots/landing.png"));
     snprintf(args, sizeof args, "run scenarios/drop_test.cfg --set initial.sink_rate_mps=30 --out '%s' --quiet",
              out_dir);
     assert_int_equal(lgsim(args), 3);
+    assert_false(exists(out_dir, "plots/landing.png"));
     assert_non_null(strstr(err_text, "t="));
     assert_non_null(strstr(err_text, "gears.left_main"));
     assert_false(exists(out_dir, "summary.json"));

@@ -640,9 +640,9 @@ static void test_carrier_errors(void **state)
     make_carrier_case(NULL, NULL, "{ amplitude = 2; period_s = 12.0; }", "{ amplitude = 2; }");
     expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_scenario, line_of(tmp_scenario, "{ amplitude = 2; }"),
                  "deck.roll[0]: missing required key 'period_s' (s)", NULL);
-    make_carrier_case(NULL, NULL, "period_s = 7.5;", "period_s = 0;");
-    expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_scenario, line_of(tmp_scenario, "period_s = 0;"),
-                 "deck.pitch[0].period_s must be > 0 (got 0)", NULL);
+    make_carrier_case(NULL, NULL, "period_s = 7.5;", "period_s = -1;");
+    expect_error(load_tmp(NULL, 0, &sd, &err), &err, tmp_scenario, line_of(tmp_scenario, "period_s = -1;"),
+                 "deck.pitch[0].period_s must be >= 0 (got -1)", NULL);
     make_carrier_case(NULL, NULL, "  roll = ( { amplitude = 2; period_s = 12.0; } );",
                       "  roll = ( { amplitude = 2; period_s = 12.0; }, { amplitude = 2; period_s = 12.0; },\n"
                       "           { amplitude = 2; period_s = 12.0; }, { amplitude = 2; period_s = 12.0; },\n"

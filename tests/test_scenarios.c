@@ -278,6 +278,10 @@ static void test_host_stepping(void **state)
     lgSim *sim = lg_sim_create("scenarios/hl20_two_wheel.cfg", NULL, 0, &err);
     assert_non_null(sim);
     double host_dt = 1.0 / 60.0;
+    /* the library keeps to the host's clock: 60 frames of 1/60 s are 1 s */
+    for (int i = 0; i < 60; i++)
+        assert_int_equal(lg_sim_step(sim, host_dt, &err), LG_OK);
+    assert_true(fabs(lg_sim_time_s(sim) - 1.0) <= 0.5e-3);
     while (!lg_sim_finished(sim))
         assert_int_equal(lg_sim_step(sim, host_dt, &err), LG_OK);
     lgRun r = run_scenario("scenarios/hl20_two_wheel.cfg", NULL, 0);

@@ -2,10 +2,12 @@
  * names), states.csv + scene.json (what the renderer needs) and summary.json.
  * Series are written to *.tmp while running and renamed at the end, so an
  * interrupted or failed run never leaves files that look like results. */
+#define _XOPEN_SOURCE 700 /* nftw */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <ftw.h>
 #include <sys/stat.h>
 
 #include "../sim/lg_sim_internal.h"
@@ -14,6 +16,40 @@
 #define RAD2DEG (180.0 / M_PI)
 
 static void join(char *out, size_t n, const char *dir, const char *file) { snprintf(out, n, "%s/%s", dir, file); }
+
+/* A JSON string literal: names come from the user's files. */
+static void json_str(FILE *f, const char *text)
+{
+    fputc('"', f);
+    for (const unsigned char *c = (const unsigned char *)text; *c; c++) {
+        if (*c == '"' || *c == '\\')
+            fprintf(f, "\\%c", *c);
+        else if (*c < 0x20)
+            fprintf(f, "\\u%04x", *c);
+        else
+            fputc(*c, f);
+    }
+    fputc('"', f);
+}
+
+/* Remove an earlier run's frames and plots: they would look like this run's. */
+static int remove_png(const char *path, const struct stat *sb, int type, struct FTW *ftw)
+{
+    (void)sb, (void)ftw;
+    size_t n = strlen(path);
+    if (type == FTW_F && n > 4 && strcmp(path + n - 4, ".png") == 0)
+        remove(path);
+    return 0;
+}
+
+static void remove_stale_pictures(const char *dir)
+{
+    char path[LG_PATH_MAX + 32];
+    join(path, sizeof path, dir, "plots");
+    nftw(path, remove_png, 8, FTW_PHYS);
+    join(path, sizeof path, dir, "frames");
+    nftw(path, remove_png, 8, FTW_PHYS);
+}
 
 void lg_airframe_euler(dBodyID body, double *roll, double *pitch, double *yaw)
 {
@@ -191,7 +227,11 @@ static int write_scene(const lgSim *sim, const char *path)
         xmin = fmin(xmin, p[0]), xmax = fmax(xmax, p[0]), ymax = fmax(ymax, fabs(p[1]));
         zmin = fmin(zmin, p[2]), zmax = fmax(zmax, p[2]);
     }
-    fprintf(f, "{\"scenario\": \"%s\", \"model\": \"%s\",\n", sim->def.name, m->name);
+    fprintf(f, "{\"scenario\": ");
+    json_str(f, sim->def.name);
+    fprintf(f, ", \"model\": ");
+    json_str(f, m->name);
+    fprintf(f, ",\n");
     bool ship = sim->def.arresting.present || sim->def.deck.history_path[0];
     for (int a = 0; a < lg_deck_axes; a++)
         ship |= sim->def.deck.sinusoid_count[a] > 0;
@@ -202,8 +242,9 @@ static int write_scene(const lgSim *sim, const char *path)
     for (int i = 0; i < sim->obstacle_count; i++) {
         const lgObstacleDef *o = &sim->def.obstacles[i];
         const lgObstacle *ob = &sim->obstacles[i];
-        fprintf(f, "%s\n  {\"name\": \"%s\", \"y_min_m\": %.6g, \"y_max_m\": %.6g, \"section\": [", i ? "," : "", o->name,
-                ob->y_min_m, ob->y_max_m);
+        fprintf(f, "%s\n  {\"name\": ", i ? "," : "");
+        json_str(f, o->name);
+        fprintf(f, ", \"y_min_m\": %.6g, \"y_max_m\": %.6g, \"section\": [", ob->y_min_m, ob->y_max_m);
         /* sample the top: 33 points across its length (bumps are arcs) */
         double x0 = o->shape == lg_obstacle_box ? o->x_m - 0.5 * o->length_m : o->x_m;
         double len = o->shape == lg_obstacle_profile ? o->profile_x_m[o->profile_count - 1] : o->length_m;
@@ -286,6 +327,7 @@ int lg_output_open(lgSim *sim, const char *dir, lgError *err)
         join(path, sizeof path, dir, stale[i]);
         remove(path);
     }
+    remove_stale_pictures(dir);
     join(path, sizeof path, dir, "scene.json");
     if (write_scene(sim, path) != 0) {
         snprintf(err->message, sizeof err->message, "%s: cannot write: %s", path, strerror(errno));
@@ -318,19 +360,34 @@ static void json_number_or_null(FILE *f, bool present, double v)
         fprintf(f, "null");
 }
 
+/* Close a stream, reporting any earlier write error too (a full disk). */
+static int close_checked(FILE *f)
+{
+    int failed = ferror(f);
+    return (fclose(f) != 0 || failed) ? -1 : 0;
+}
+
 static int write_summary(const lgSim *sim, const char *path)
 {
     FILE *f = fopen(path, "w");
     if (!f)
         return -1;
-    fprintf(f, "{\n  \"scenario\": \"%s\",\n  \"model\": \"%s\",\n", sim->def.name, sim->def.model.name);
+    fprintf(f, "{\n  \"scenario\": ");
+    json_str(f, sim->def.name);
+    fprintf(f, ",\n  \"model\": ");
+    json_str(f, sim->def.model.name);
+    fprintf(f, ",\n");
     fprintf(f, "  \"duration_s\": %.9g,\n  \"dt_s\": %.9g,\n  \"steps\": %ld,\n", sim->t_s, sim->def.dt_s, sim->steps);
     fprintf(f, "  \"wall_s\": %.3f,\n", sim->wall_s); /* the one line that differs between identical runs */
     fprintf(f, "  \"end_reason\": \"%s\",\n", sim->end_reason);
     fprintf(f, "  \"collapsed\": %s,\n", lg_sim_collapsed(sim) ? "true" : "false");
     fprintf(f, "  \"belly_strike\": ");
     if (sim->belly_point[0])
-        fprintf(f, "{\"point\": \"%s\", \"t_s\": %.9g},\n", sim->belly_point, sim->belly_strike_s);
+    {
+        fprintf(f, "{\"point\": ");
+        json_str(f, sim->belly_point);
+        fprintf(f, ", \"t_s\": %.9g},\n", sim->belly_strike_s);
+    }
     else
         fprintf(f, "null,\n");
     if (sim->def.drop_test.enabled && sim->gear_count == 1) {
@@ -387,37 +444,44 @@ static int write_summary(const lgSim *sim, const char *path)
         fprintf(f, "}");
     }
     fprintf(f, "\n  }\n}\n");
-    return fclose(f);
+    return close_checked(f);
 }
 
 int lg_output_close(lgSim *sim, bool ok, const char *reason, lgError *err)
 {
     char tmp[LG_PATH_MAX + 32], final[LG_PATH_MAX + 32];
+    int io = 0;
     if (sim->timeseries_file)
-        fclose(sim->timeseries_file);
+        io |= close_checked(sim->timeseries_file);
     if (sim->states_file)
-        fclose(sim->states_file);
+        io |= close_checked(sim->states_file);
     sim->timeseries_file = sim->states_file = NULL;
     join(tmp, sizeof tmp, sim->out_dir, "timeseries.csv.tmp");
-    join(final, sizeof final, sim->out_dir, ok ? "timeseries.csv" : "timeseries.partial.csv");
-    rename(tmp, final);
+    join(final, sizeof final, sim->out_dir, ok && !io ? "timeseries.csv" : "timeseries.partial.csv");
+    io |= rename(tmp, final);
     join(tmp, sizeof tmp, sim->out_dir, "states.csv.tmp");
     join(final, sizeof final, sim->out_dir, "states.csv");
-    if (ok)
-        rename(tmp, final);
+    if (ok && !io)
+        io |= rename(tmp, final);
     else
         remove(tmp);
-    if (!ok) {
+    if (!ok || io) {
         join(final, sizeof final, sim->out_dir, "error.txt");
         FILE *f = fopen(final, "w");
         if (f) {
-            fprintf(f, "%s\n", reason);
+            fprintf(f, "%s\n", ok ? "the output files could not be written" : reason);
             fclose(f);
         }
-        return LG_OUT_OF_RANGE;
+        if (ok)
+            snprintf(err->message, sizeof err->message, "%s: cannot write the results: %s", sim->out_dir,
+                     strerror(errno));
+        return ok ? LG_BAD_INPUT : LG_OUT_OF_RANGE;
     }
+    /* summary.json marks a finished run (studies rely on it): write it whole or not at all */
+    join(tmp, sizeof tmp, sim->out_dir, "summary.json.tmp");
     join(final, sizeof final, sim->out_dir, "summary.json");
-    if (write_summary(sim, final) != 0) {
+    if (write_summary(sim, tmp) != 0 || rename(tmp, final) != 0) {
+        remove(tmp);
         snprintf(err->message, sizeof err->message, "%s: cannot write: %s", final, strerror(errno));
         return LG_BAD_INPUT;
     }

@@ -16,6 +16,7 @@
  * rules that relate two keys. */
 #include "lg_config.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <libconfig.h>
 #include <math.h>
@@ -414,6 +415,13 @@ static int lg_check_scenario(lgCtx *c, config_setting_t *grp, const char *path, 
     lgScenarioDef *sd = obj;
     char a[32], b[32];
     (void)path;
+    /* the name becomes the default output folder out/<name>/ */
+    for (const char *q = sd->name; *q; q++)
+        if (!(isalnum((unsigned char)*q) || *q == '_' || *q == '-' || *q == '.') || strcmp(sd->name, "..") == 0 ||
+            strcmp(sd->name, ".") == 0)
+            return lg_fail(c, lg_member(grp, "name"),
+                           "name may hold only letters, digits, '_', '-' and '.' (it names the output folder; got \"%s\")",
+                           sd->name);
     if (sd->dt_s >= sd->duration_s)
         return lg_fail(c, lg_member(grp, "dt_s"), "dt_s must be < duration_s = %s (got %s)",
                        lg_fmt_num(sd->duration_s, a, sizeof a), lg_fmt_num(sd->dt_s, b, sizeof b));
@@ -801,12 +809,12 @@ static const lgSchema lg_environment_schema = SCHEMA(lg_environment_keys, NULL);
 #define T lgSinusoidDef
 static const lgKey lg_sinusoid_m_keys[] = {
     NUM("amplitude", "m", REQ, 0, ANY, amplitude),
-    NUM("period_s", "s", REQ, 0, GT(0), period_s),
+    NUM("period_s", "s", REQ, 0, GE(0), period_s), /* 0: a constant offset a sin(phase) */
     NUM("phase_deg", "deg", OPT, 0.0, ANY, phase_deg),
 };
 static const lgKey lg_sinusoid_deg_keys[] = {
     NUM("amplitude", "deg", REQ, 0, ANY, amplitude),
-    NUM("period_s", "s", REQ, 0, GT(0), period_s),
+    NUM("period_s", "s", REQ, 0, GE(0), period_s), /* 0: a constant offset a sin(phase) */
     NUM("phase_deg", "deg", OPT, 0.0, ANY, phase_deg),
 };
 #undef T

@@ -187,6 +187,9 @@ static int build_gear(lgSim *sim, lgGear *gear, const lgPose *pose, lgError *err
      * ERP = h k / (h k + c), CFM = 1 / (h k + c)), stable at any step. */
     double h = sim->def.dt_s, k = g->deployed_stop_stiffness_nmprad, c = g->deployed_stop_damping_nmsprad;
     dJointSetHingeParam(gear->strut_hinge, dParamLoStop, 0.0);
+    /* ODE's hinge angle wraps at 180 deg: a stop just short of it keeps a
+     * complete fold from reading as -180 and kicking off the deployed stop */
+    dJointSetHingeParam(gear->strut_hinge, dParamHiStop, 0.99 * M_PI);
     dJointSetHingeParam(gear->strut_hinge, dParamStopERP, h * k / (h * k + c));
     dJointSetHingeParam(gear->strut_hinge, dParamStopCFM, 1.0 / (h * k + c));
     dJointSetFeedback(gear->strut_hinge, &gear->strut_hinge_feedback);
@@ -297,7 +300,8 @@ static lgPose initial_pose(const lgScenarioDef *sc, int first_gear, int gear_end
 static void set_initial_velocities(lgSim *sim, const lgPose *pose)
 {
     const lgInitialDef *in = &sim->def.initial;
-    lgVec3 v_cg = lg_v3(in->speed_mps, 0.0, in->sink_rate_mps);
+    double yaw = in->yaw_deg * DEG; /* the ground speed is along the heading */
+    lgVec3 v_cg = lg_v3(in->speed_mps * cos(yaw), in->speed_mps * sin(yaw), in->sink_rate_mps);
     lgVec3 omega = pose_dir(pose, lg_v3(in->roll_rate_dps * DEG, in->pitch_rate_dps * DEG, in->yaw_rate_dps * DEG));
     dBodyID bodies[LG_GEAR_BODY_MAX * LG_MAX_GEARS + 1];
     int count = 0;

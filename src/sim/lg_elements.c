@@ -260,6 +260,7 @@ static void hook_apply(lgElement *e, lgSim *sim)
         -hook_d.z <= a->pendant_height_m) {
         h->engaged = true;
         h->engage_s = sim->t_s;
+        h->catch_y_deck_m = hook_d.y;
     }
     lgVec3 v_rel = lg_v3_sub(lg_point_velocity(sim->airframe, hook_w), lg_point_velocity(sim->deck, hook_w));
     h->runout_rate_mps = lg_world_to_body_dir(sim->deck, v_rel).x;
@@ -272,7 +273,7 @@ static void hook_apply(lgElement *e, lgSim *sim)
     /* the arm trails along the cable: tension at the pivot, toward the catch point on the deck */
     lgVec3 pivot_w = lg_body_point_world(sim->airframe, lg_v3_from(sim->def.model.hook.pivot_m));
     lgVec3 pivot_d = lg_world_to_deck_point(sim, pivot_w);
-    lgVec3 toward = lg_v3_unit(lg_v3_sub(lg_v3(a->pendant_x_m, pivot_d.y, 0.0), pivot_d));
+    lgVec3 toward = lg_v3_unit(lg_v3_sub(lg_v3(a->pendant_x_m, h->catch_y_deck_m, 0.0), pivot_d));
     lgVec3 f = lg_body_to_world_dir(sim->deck, lg_v3_scale(toward, h->force_n));
     add_force_at(sim->airframe, f, pivot_w);
     h->peak_force_n = fmax(h->peak_force_n, h->force_n);

@@ -113,11 +113,11 @@ void lg_results_update(lgSim *sim)
         lgVec3 fb = lg_world_to_body_dir(sim->airframe, lg_v3_ode(f));
         now->bearing_body_n[0] = fb.x, now->bearing_body_n[1] = fb.y, now->bearing_body_n[2] = fb.z;
         now->bearing_force_n = lg_v3_len(fb);
-        if (!res->touched)
-            res->bearing_preload_n = now->bearing_force_n;
+        /* now holds the state at the start of the step just taken */
+        double t_state = sim->t_s - dt;
         if (now->tyre_normal_n > 0.0 && !res->touched) {
             res->touched = true;
-            res->touchdown_s = sim->t_s;
+            res->touchdown_s = t_state;
             res->touchdown_sink_mps = now->sink_speed_mps;
         }
         if (now->stroke_m > res->max_stroke_m)
@@ -152,13 +152,15 @@ void lg_results_update(lgSim *sim)
                     res->first_stroke_peak_force_n = now->oleo_force_n;
             }
         }
+        if (!res->touched)
+            res->bearing_preload_n = now->bearing_force_n; /* the last load before any ground contact */
         if (!res->collapsed && now->strut_angle_deg > sim->def.model.collapse_angle_deg) {
             res->collapsed = true;
-            res->collapse_s = sim->t_s;
+            res->collapse_s = t_state;
         }
         /* braking: time braked on the ground, and of it with the slip in the band */
         if (gear->def->brake.present && gear->brake_pressure_pa > 0.01 * gear->def->brake.max_pressure_pa &&
-            now->tyre_normal_n > 0.0 && fabs(now->wheel_speed_radps) * gear->def->tyre.radius_m > 0.0) {
+            now->tyre_normal_n > 0.0) {
             lgVec3 v = lg_v3_sub(lg_v3_ode(dBodyGetLinearVel(gear->wheel)), lg_point_velocity(sim->deck, lg_v3_ode(dBodyGetPosition(gear->wheel))));
             if (lg_v3_len(v) > LG_ANTISKID_MIN_SPEED_MPS) { /* the band means nothing near rest */
                 gear->braked_time_s += dt;

@@ -173,7 +173,7 @@ static void check_belly_strike(lgSim *sim)
         return; /* the first strike is the one reported */
     for (int i = 0; i < af->contact_point_count; i++) {
         lgVec3 p = lg_body_point_world(sim->airframe, lg_v3_from(af->contact_points[i].position_m));
-        if (lg_v3_dot(p, sim->surface_up_w) <= 0.0) {
+        if (lg_world_to_deck_point(sim, p).z >= 0.0) { /* at or below the deck's plane */
             if (sim->def.stop_on_collapse) {
                 sim->finished = true;
                 sim->end_reason = "belly_strike";
@@ -227,8 +227,9 @@ static int step_once(lgSim *sim, lgError *err)
 
 int lg_sim_step(lgSim *sim, double host_dt_s, lgError *err)
 {
-    long n = (long)floor(host_dt_s / sim->def.dt_s + 0.5);
-    for (long i = 0; i < n && !sim->finished; i++) {
+    /* sub-step up to the host's clock; the remainder carries to the next call */
+    sim->host_time_s += host_dt_s;
+    while (!sim->finished && sim->t_s + 0.5 * sim->def.dt_s <= sim->host_time_s) {
         int rc = step_once(sim, err);
         if (rc != LG_OK)
             return rc;
@@ -370,10 +371,12 @@ static double wall_clock_s(void)
 int lg_sim_run(lgSim *sim, const char *out_dir, lgError *err)
 {
     char dir[LG_PATH_MAX];
-    if (out_dir)
-        snprintf(dir, sizeof dir, "%s", out_dir);
-    else
-        snprintf(dir, sizeof dir, "out/%s", sim->def.name);
+    int len = out_dir ? snprintf(dir, sizeof dir, "%s", out_dir) : snprintf(dir, sizeof dir, "out/%s", sim->def.name);
+    if (len < 0 || len >= (int)sizeof dir) {
+        snprintf(err->message, sizeof err->message, "--out: the output path is longer than %d characters",
+                 (int)sizeof dir - 1);
+        return LG_BAD_INPUT;
+    }
     int rc = lg_output_open(sim, dir, err);
     if (rc != LG_OK)
         return rc;
@@ -384,8 +387,14 @@ int lg_sim_run(lgSim *sim, const char *out_dir, lgError *err)
             break;
     }
     sim->wall_s = wall_clock_s() - start;
-    if (rc == LG_OK)
-        lg_output_sample(sim); /* the final state */
+    if (rc == LG_OK) {
+        /* the final state with its forces, as every other row */
+        lg_deck_update(sim, sim->t_s);
+        lg_sensors_update(sim);
+        for (int i = 0; i < sim->element_count; i++)
+            sim->elements[i]->cls->apply(sim->elements[i], sim);
+        lg_output_sample(sim);
+    }
     lgError close_err;
     int close_rc = lg_output_close(sim, rc == LG_OK, err->message, &close_err);
     if (rc == LG_OK && close_rc != LG_OK) {
@@ -400,8 +409,7 @@ void lg_sim_print_summary(const lgSim *sim, FILE *to)
     fprintf(to, "%s (%s): %.3f s simulated in %ld steps of %g s, %.3f s wall, ended by %s", sim->def.name,
             sim->def.model.name, sim->t_s, sim->steps, sim->def.dt_s, sim->wall_s, sim->end_reason);
     if (sim->belly_point[0])
-        fprintf(to, "%s airframe struck the surface (%s at %.3f s)", sim->finished ? ";" : "",
-                sim->belly_point, sim->belly_strike_s);
+        fprintf(to, "; airframe struck the surface (%s at %.3f s)", sim->belly_point, sim->belly_strike_s);
     fprintf(to, "\n%-12s %10s %10s %11s %13s %12s %s\n", "gear", "touch_s", "stroke_m", "angle_deg", "bearing_kN",
             "tyre_kN", "state");
     for (int i = 0; i < sim->gear_count; i++) {

@@ -108,15 +108,11 @@ typedef struct lgHookElement {
     lgElement base;
     bool engaged;
     double engage_s;
+    double catch_y_deck_m;  /* where across the deck the pendant was caught */
     double prev_x_deck_m;   /* hook point along deck x, previous step */
     double runout_m, runout_rate_mps, force_n;
     double peak_force_n, max_runout_m;
 } lgHookElement;
-
-typedef struct lgSample {
-    double *values;
-    int count, capacity; /* rows */
-} lgSample;
 
 struct lgSim {
     lgScenarioDef def;
@@ -153,6 +149,7 @@ struct lgSim {
     double lift_n;             /* this step's lift, for the outputs */
     /* time keeping */
     double t_s;
+    double host_time_s;        /* the embedding host's clock (lg_sim_step) */
     long steps;
     bool finished;
     const char *end_reason;    /* "duration", "belly_strike", "stopped" */
@@ -161,8 +158,6 @@ struct lgSim {
     double wall_s;
     /* previous-step velocity for body accelerations */
     lgVec3 prev_vel_w, prev_omega_b, accel_b, omega_dot_b;
-    double initial_energy_j;   /* drop test energy at the start */
-    double initial_height_m;
     /* output (lg_output.c) */
     char out_dir[LG_PATH_MAX];
     long sample_every_steps;
