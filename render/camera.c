@@ -1,7 +1,8 @@
 /* camera.c - matrix helpers (no GLU) and the camera presets.
  * World axes are earth axes, z down, so "up" for the camera is -z. Cameras
  * follow their target in translation only; the eye keeps a fixed height above
- * the surface so vertical motion (a drop) reads against the horizon. */
+ * the surface (the deck height below the target, so a heaving deck carries
+ * the eye along) so vertical motion (a drop) reads against the horizon. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -86,8 +87,8 @@ void lgr_pose_matrix(const double p[3], const double q[4], double m[16])
 /* The point the airframe cameras follow: airframe origin, else the mean of all bodies. */
 static void airframe_point(const lgrScene *s, const lgrFrame *f, double p[3])
 {
-    p[0] = p[1] = 0;
-    p[2] = s->surface_height_m - 1.5;
+    memcpy(p, f->surface.p, 3 * sizeof *p);
+    p[2] = lgr_surface_z_at(f, p[0], p[1]) - 1.5;
     if (s->airframe_body >= 0 && f->pose[s->airframe_body].valid) {
         memcpy(p, f->pose[s->airframe_body].p, 3 * sizeof *p);
         return;
@@ -117,9 +118,9 @@ int lgr_camera_setup(const lgrScene *s, const lgrFrame *f, const char *spec,
     const char *preset = def ? def->preset : spec;
 
     double L = s->af_length_m > 0 ? s->af_length_m : 8.0;
-    double ground = s->surface_height_m;
     double P[3], eye[3], tgt[3];
     airframe_point(s, f, P);
+    double ground = lgr_surface_z_at(f, P[0], P[1]);
     memcpy(tgt, P, sizeof tgt);
     double fov = 35;
 
@@ -157,6 +158,7 @@ int lgr_camera_setup(const lgrScene *s, const lgrFrame *f, const char *spec,
             if (n)
                 for (int k = 0; k < 3; k++) tgt[k] = acc[k] / n;
         }
+        ground = lgr_surface_z_at(f, tgt[0], tgt[1]);
         /* look from the gear's own side (left gears from the left) */
         double side = (tgt[1] - P[1]) > 0.05 ? 1.0 : -1.0;
         double d = fmax(3.0, 10.0 * r);

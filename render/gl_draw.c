@@ -1,5 +1,7 @@
-/* gl_draw.c - OSMesa context and the scene: sky, runway, planar shadows,
- * bodies, actuators and force arrows, in legacy fixed-function GL with VBOs
+/* gl_draw.c - OSMesa context and the scene: sky, runway or carrier deck (in
+ * the surface's frame, which moves with a ship's deck), obstacles, planar
+ * shadows on the surface plane, bodies, actuators and force arrows, in legacy
+ * fixed-function GL with VBOs
  * (llvmpipe runs it fast and no shaders are needed). Antialiasing is a
  * multisampled FBO resolved with glBlitFramebuffer. */
 #define GL_GLEXT_PROTOTYPES 1
@@ -21,6 +23,7 @@ struct lgrGL {
     GLuint fbo_ms, rb_ms_color, rb_ms_depth;   /* multisampled target, resolved into the OSMesa buffer */
     Vbo *body;                                 /* one per scene body */
     Vbo unit_cyl, cone;                        /* actuators, arrows */
+    Vbo obstacles, island;                     /* in deck axes */
 };
 
 static const float sky_top[3] = { 0.42f, 0.60f, 0.84f }, sky_horizon[3] = { 0.80f, 0.86f, 0.93f };
@@ -79,6 +82,82 @@ static void make_cone(lgrMesh *m, const float rgb[3])
         lgr_mesh_tri(m, b0, b1, tip, rgb);
         lgr_mesh_tri(m, c, b1, b0, rgb);
     }
+}
+
+static const float obstacle_top[3] = { 0.20f, 0.20f, 0.21f }, obstacle_side[3] = { 0.26f, 0.26f, 0.27f };
+static const float obstacle_edge[3] = { 0.96f, 0.78f, 0.10f };
+
+/* One obstacle in deck axes (z down, so height h is z = -h): the top from the
+ * section with yellow strips along both ends, and the two end caps. */
+static void obstacle_mesh(lgrMesh *m, const lgrObstacle *o)
+{
+    int n = o->nsection;
+    double (*sec)[2] = o->section;
+    double y0 = o->y_min_m, y1 = o->y_max_m;
+    double e = fmin(0.15, 0.1 * (y1 - y0));   /* yellow edge strip width */
+    double ys[4] = { y0, y0 + e, y1 - e, y1 };
+    for (int i = 0; i + 1 < n; i++) {
+        double dx = sec[i + 1][0] - sec[i][0], dh = sec[i + 1][1] - sec[i][1];
+        double len = sqrt(dx * dx + dh * dh);
+        if (len < 1e-9)
+            continue;
+        /* outward (upward) normal of the top segment, in x-z with z down */
+        double nrm[3] = { -dh / len, 0, -dx / len };
+        for (int k = 0; k < 3; k++) {
+            const float *c = k == 1 ? obstacle_top : obstacle_edge;
+            double a[3] = { sec[i][0], ys[k], -sec[i][1] }, b[3] = { sec[i + 1][0], ys[k], -sec[i + 1][1] };
+            double b2[3] = { b[0], ys[k + 1], b[2] }, a2[3] = { a[0], ys[k + 1], a[2] };
+            lgr_mesh_vertex(m, a, nrm, c); lgr_mesh_vertex(m, b, nrm, c); lgr_mesh_vertex(m, b2, nrm, c);
+            lgr_mesh_vertex(m, a, nrm, c); lgr_mesh_vertex(m, b2, nrm, c); lgr_mesh_vertex(m, a2, nrm, c);
+        }
+    }
+    /* end caps: the convex section closed by the surface, fanned from its
+     * first base point */
+    double base0[2] = { sec[0][0], 0 }, base1[2] = { sec[n - 1][0], 0 };
+    for (int side = 0; side < 2; side++) {
+        double y = side ? y1 : y0, nrm[3] = { 0, side ? 1.0 : -1.0, 0 };
+        double prev[2] = { base1[0], base1[1] };
+        for (int i = n - 1; i >= -1; i--) {   /* base1, section backwards, base0 */
+            const double *pt = i >= 0 ? sec[i] : base0;
+            double a[3] = { base0[0], y, -base0[1] }, b[3] = { prev[0], y, -prev[1] }, c[3] = { pt[0], y, -pt[1] };
+            prev[0] = pt[0]; prev[1] = pt[1];
+            double area = (b[0] - a[0]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[0] - a[0]);
+            if (fabs(area) < 1e-12)
+                continue;
+            lgr_mesh_vertex(m, a, nrm, obstacle_side);
+            lgr_mesh_vertex(m, b, nrm, obstacle_side);
+            lgr_mesh_vertex(m, c, nrm, obstacle_side);
+        }
+    }
+}
+
+/* A box given in ship axes (s forward from the stern, t to starboard, height
+ * up from the deck), placed on the deck in deck axes. */
+static void ship_box(lgrMesh *m, double s0, double s1, double t0, double t1, double h0, double h1,
+                     const float rgb[3])
+{
+    double v[8][3];
+    for (int i = 0; i < 8; i++) {
+        double ss = (i == 1 || i == 2 || i == 5 || i == 6) ? s1 : s0;
+        double tt = (i == 2 || i == 3 || i == 6 || i == 7) ? t1 : t0;
+        lgr_ship_point(ss, tt, v[i]);
+        v[i][2] = i < 4 ? -h1 : -h0;   /* lgr_mesh_box's order: first four at -z */
+    }
+    static const int f[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 },
+                                 { 2, 3, 7, 6 }, { 1, 2, 6, 5 }, { 3, 0, 4, 7 } };
+    for (int i = 0; i < 6; i++) {
+        lgr_mesh_tri(m, v[f[i][0]], v[f[i][1]], v[f[i][2]], rgb);
+        lgr_mesh_tri(m, v[f[i][0]], v[f[i][2]], v[f[i][3]], rgb);
+    }
+}
+
+/* The carrier's island on the starboard side, with a mast block on top. */
+static void island_mesh(lgrMesh *m)
+{
+    static const float grey[3] = { 0.56f, 0.58f, 0.61f }, dark[3] = { 0.30f, 0.32f, 0.35f };
+    ship_box(m, 178, 204, 29, 35.5, 0, 16, grey);
+    ship_box(m, 182, 198, 29.5, 35, 16, 21, dark);   /* bridge windows band */
+    ship_box(m, 186, 194, 30.5, 34, 21, 30, grey);   /* mast */
 }
 
 static int make_fbos(lgrGL *g)
@@ -142,6 +221,15 @@ lgrGL *lgr_gl_create(const lgrScene *s, int width, int height, int samples,
     g->unit_cyl = upload(&m);
     make_cone(&m, arrow_col);
     g->cone = upload(&m);
+    for (int i = 0; i < s->nobstacles; i++)
+        obstacle_mesh(&m, &s->obstacles[i]);
+    if (m.n)
+        g->obstacles = upload(&m);
+    if (s->is_ship) {
+        island_mesh(&m);
+        g->island = upload(&m);
+    }
+    lgr_mesh_free(&m);
     return g;
 }
 
@@ -269,9 +357,9 @@ typedef struct SurfaceColours { float off[3], on[3], mark[3]; double half_width;
 
 static SurfaceColours surface_colours(const lgrScene *s)
 {
-    bool deck = strcmp(s->surface_kind, "deck") == 0 || strcmp(s->surface_kind, "ship") == 0;
-    if (deck)   /* ship deck: steel, yellow lines, sea around a 30 m deck */
-        return (SurfaceColours){ { 0.10f, 0.22f, 0.35f }, { 0.46f, 0.48f, 0.50f }, { 0.95f, 0.80f, 0.15f }, 15.0 };
+    if (s->is_ship)   /* off: the sea; on: the deck's non-skid; white lines */
+        return (SurfaceColours){ { 0.10f, 0.22f, 0.35f }, { 0.34f, 0.35f, 0.37f }, { 0.92f, 0.92f, 0.88f },
+                                 LGR_SHIP_LANDING_HALF_M };
     return (SurfaceColours){ { 0.36f, 0.52f, 0.27f }, { 0.40f, 0.40f, 0.42f }, { 0.93f, 0.93f, 0.90f }, 22.5 };
 }
 
@@ -283,14 +371,27 @@ static void ground_rect(double x0, double y0, double x1, double y1, double z, co
     quad_xy(x0, y0, x1, y1, z);
 }
 
-/* Surface plane z = height_m around the camera target; drawn without depth
- * (nothing is under it) so markings and shadows need no polygon offset.
- * Untextured on purpose: texturing the whole plane costs llvmpipe ~3 ms. */
-static void draw_ground(const lgrScene *s, const lgrCamera *cam)
+/* A flat strip of half width hw from a to b on the deck plane (z = 0). */
+static void strip(const double a[2], const double b[2], double hw)
+{
+    double d[2] = { b[0] - a[0], b[1] - a[1] }, n = sqrt(d[0] * d[0] + d[1] * d[1]);
+    if (n < 1e-9)
+        return;
+    double o[2] = { -d[1] / n * hw, d[0] / n * hw };
+    glVertex3d(a[0] + o[0], a[1] + o[1], 0);
+    glVertex3d(a[0] - o[0], a[1] - o[1], 0);
+    glVertex3d(b[0] - o[0], b[1] - o[1], 0);
+    glVertex3d(b[0] + o[0], b[1] + o[1], 0);
+}
+
+/* Runway around the target (td: the camera target in deck axes), drawn in deck
+ * axes on z = 0. Untextured on purpose: texturing the whole plane costs
+ * llvmpipe ~3 ms. */
+static void draw_runway(const lgrScene *s, const double td[3])
 {
     SurfaceColours sc = surface_colours(s);
-    double z = s->surface_height_m, R = 1400, half = sc.half_width;
-    double cx = floor(cam->target[0] / 100) * 100, cy = floor(cam->target[1] / 100) * 100;
+    double z = 0, R = 1400, half = sc.half_width;
+    double cx = floor(td[0] / 100) * 100, cy = floor(td[1] / 100) * 100;
     /* fixed-function fog is per vertex: 100 m cells so the haze grades smoothly */
     glBegin(GL_QUADS);
     double cell = 100;
@@ -307,13 +408,13 @@ static void draw_ground(const lgrScene *s, const lgrCamera *cam)
             ground_rect(x, ra, x + cell, rb, z, sc.on);
         }
     /* checker tiles over the band, +-30 m around the target */
-    double tx = floor(cam->target[0] / 2) * 2, T = 30;
+    double tx = floor(td[0] / 2) * 2, T = 30;
     for (double x = tx - T; x < tx + T; x += 2)
         for (double y = -half; y < half; y += 2) {
             int odd = ((int)floor(x / 2) + (int)floor(y / 2)) & 1;
             if (!odd)
                 continue;
-            double fade = 1.0 - fabs(x + 1 - cam->target[0]) / T;   /* 1 at the target, 0 at the edge */
+            double fade = 1.0 - fabs(x + 1 - td[0]) / T;   /* 1 at the target, 0 at the edge */
             float k = (float)(1.0 + 0.12 * fade);
             float c[3] = { sc.on[0] * k, sc.on[1] * k, sc.on[2] * k };
             ground_rect(x, y, x + 2, fmin(y + 2, half), z, c);
@@ -326,12 +427,272 @@ static void draw_ground(const lgrScene *s, const lgrCamera *cam)
         quad_xy(x, half - 1.4, x + 50, half - 0.5, z);
         quad_xy(x, -0.45, x + 30, 0.45, z);
     }
-    double t0 = floor((cam->target[0] - 300) / 10) * 10;
-    for (double x = t0; x < cam->target[0] + 300; x += 10) {
+    double t0 = floor((td[0] - 300) / 10) * 10;
+    for (double x = t0; x < td[0] + 300; x += 10) {
         quad_xy(x, -half + 1.4, x + 0.4, -half + 4.0, z);
         quad_xy(x, half - 4.0, x + 0.4, half - 1.4, z);
     }
     glEnd();
+}
+
+/* World z of the sea: fixed, LGR_SHIP_FREEBOARD_M below the deck at rest. */
+static double sea_z(const lgrScene *s)
+{
+    return s->surface_height_m + LGR_SHIP_FREEBOARD_M;
+}
+
+static bool inside_poly(double xy[LGR_SHIP_NPOLY][2], double x, double y)
+{
+    int sign = 0;
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++) {
+        const double *a = xy[i], *b = xy[(i + 1) % LGR_SHIP_NPOLY];
+        double c = (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]);
+        int sg = c > 0 ? 1 : (c < 0 ? -1 : 0);
+        if (sg && sign && sg != sign)
+            return false;
+        if (sg) sign = sg;
+    }
+    return true;
+}
+
+/* Does the line of sight from the eye to world point w pass through the
+ * deck (plane nrm.x = c0, outline xy)? Then the deck hides w. */
+static bool behind_deck(const lgrFrame *f, const lgrCamera *cam, double xy[LGR_SHIP_NPOLY][2],
+                        const double nrm[3], double c0, const double w[3])
+{
+    const double *e = cam->eye;
+    double d[3] = { w[0] - e[0], w[1] - e[1], w[2] - e[2] };
+    double den = nrm[0] * d[0] + nrm[1] * d[1] + nrm[2] * d[2];
+    double num = c0 - (nrm[0] * e[0] + nrm[1] * e[1] + nrm[2] * e[2]);
+    if (num <= 0 || den <= 0 || num >= den)   /* eye not above the deck, or w not below it */
+        return false;
+    double t = num / den, p[3] = { e[0] + t * d[0], e[1] + t * d[1], e[2] + t * d[2] }, pd[3];
+    lgr_world_to_deck(f, p, pd);
+    return inside_poly(xy, pd[0], pd[1]);
+}
+
+#define SEA_N 28   /* cells per side */
+
+/* The sea around a ship: a fixed plane in world axes, LGR_SHIP_FREEBOARD_M
+ * below the deck at rest, in 100 m cells of slightly varying shade. Cells the
+ * deck hides wholly (all four corners seen through it; both are convex) are
+ * not drawn: llvmpipe pays for every covered pixel, stencil-rejected or not. */
+static void draw_sea(const lgrScene *s, const lgrFrame *f, const lgrCamera *cam)
+{
+    SurfaceColours sc = surface_colours(s);
+    double z = sea_z(s), cell = 2800.0 / SEA_N;
+    double cx = floor(cam->target[0] / cell) * cell - 0.5 * SEA_N * cell;
+    double cy = floor(cam->target[1] / cell) * cell - 0.5 * SEA_N * cell;
+    double xy[LGR_SHIP_NPOLY][2], m[16];
+    lgr_ship_outline(xy);
+    lgr_surface_matrix(f, m);
+    double nrm[3] = { m[8], m[9], m[10] }, c0 = nrm[0] * m[12] + nrm[1] * m[13] + nrm[2] * m[14];
+    bool hid[SEA_N + 1][SEA_N + 1];
+    for (int i = 0; i <= SEA_N; i++)
+        for (int j = 0; j <= SEA_N; j++) {
+            double w[3] = { cx + i * cell, cy + j * cell, z };
+            hid[i][j] = behind_deck(f, cam, xy, nrm, c0, w);
+        }
+    glBegin(GL_QUADS);
+    for (int i = 0; i < SEA_N; i++)
+        for (int j = 0; j < SEA_N; j++) {
+            if (hid[i][j] && hid[i + 1][j] && hid[i][j + 1] && hid[i + 1][j + 1])
+                continue;
+            double x = cx + i * cell, y = cy + j * cell;
+            unsigned hsh = (unsigned)(long)floor(x / cell) * 73856093u ^ (unsigned)(long)floor(y / cell) * 19349663u;
+            float k = 0.955f + 0.03f * (float)((hsh >> 7) % 4u);
+            float c[3] = { sc.off[0] * k, sc.off[1] * k, sc.off[2] * k };
+            ground_rect(x, y, x + cell, y + cell, z, c);
+        }
+    glEnd();
+}
+
+/* x range of the deck outline along the line y = const; false if it misses. */
+static bool poly_x_range(double xy[LGR_SHIP_NPOLY][2], double y, double *xa, double *xb)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++) {
+        const double *a = xy[i], *b = xy[(i + 1) % LGR_SHIP_NPOLY];
+        if ((a[1] - y) * (b[1] - y) > 0 || a[1] == b[1])
+            continue;
+        double x = a[0] + (b[0] - a[0]) * (y - a[1]) / (b[1] - a[1]);
+        lo = fmin(lo, x);
+        hi = fmax(hi, x);
+    }
+    *xa = lo;
+    *xb = hi;
+    return hi > lo;
+}
+
+/* The ship's sides in deck axes, down to the fixed sea plane: only those
+ * facing the camera, shaded by the sun. */
+static void draw_ship_hull(const lgrScene *s, const lgrFrame *f, const lgrCamera *cam)
+{
+    double xy[LGR_SHIP_NPOLY][2], ctr[2] = { 0, 0 }, m[16];
+    lgr_ship_outline(xy);
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++) {
+        ctr[0] += xy[i][0] / LGR_SHIP_NPOLY;
+        ctr[1] += xy[i][1] / LGR_SHIP_NPOLY;
+    }
+    lgr_surface_matrix(f, m);
+    double zs = sea_z(s), sn = sqrt(sun_dir[0] * sun_dir[0] + sun_dir[1] * sun_dir[1] + sun_dir[2] * sun_dir[2]);
+    static const float hull[3] = { 0.42f, 0.44f, 0.47f };
+    glBegin(GL_QUADS);
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++) {
+        const double *a = xy[i], *b = xy[(i + 1) % LGR_SHIP_NPOLY];
+        double nd[3] = { b[1] - a[1], -(b[0] - a[0]), 0 };
+        double mid[3] = { 0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0 };
+        if (nd[0] * (mid[0] - ctr[0]) + nd[1] * (mid[1] - ctr[1]) < 0) { nd[0] = -nd[0]; nd[1] = -nd[1]; }
+        double nl = sqrt(nd[0] * nd[0] + nd[1] * nd[1]);
+        double nw[3], mw[3];
+        for (int r = 0; r < 3; r++) {
+            nw[r] = (m[r] * nd[0] + m[4 + r] * nd[1]) / nl;
+            mw[r] = m[r] * mid[0] + m[4 + r] * mid[1] + m[12 + r];
+        }
+        if (nw[0] * (cam->eye[0] - mw[0]) + nw[1] * (cam->eye[1] - mw[1]) + nw[2] * (cam->eye[2] - mw[2]) <= 0)
+            continue;   /* faces away */
+        double lit = fmax(0.0, -(nw[0] * sun_dir[0] + nw[1] * sun_dir[1] + nw[2] * sun_dir[2]) / sn);
+        float k = (float)(0.62 + 0.38 * lit);
+        /* the side reaches down to the sea: deck z where the world z is the sea's */
+        double zb[2];
+        for (int e = 0; e < 2; e++) {
+            const double *p = e ? b : a;
+            double z = fabs(m[10]) > 1e-6 ? (zs - m[14] - m[2] * p[0] - m[6] * p[1]) / m[10] : LGR_SHIP_FREEBOARD_M;
+            zb[e] = fmin(fmax(z, 0.5), 4 * LGR_SHIP_FREEBOARD_M);
+        }
+        glColor3f(hull[0] * k, hull[1] * k, hull[2] * k);
+        glVertex3d(a[0], a[1], 0);
+        glVertex3d(b[0], b[1], 0);
+        glColor3f(hull[0] * k * 0.7f, hull[1] * k * 0.7f, hull[2] * k * 0.7f);
+        glVertex3d(b[0], b[1], zb[1]);
+        glVertex3d(a[0], a[1], zb[0]);
+    }
+    glEnd();
+}
+
+/* Carrier flight deck in deck axes: the deck (marked in the stencil so that
+ * shadows fall only on it and the sea and hull, drawn after it, not under
+ * it), checker tiles in the landing area near the target, edge lines, the
+ * angled-deck landing area and centreline, the dashed centreline of the bow
+ * along the ship's axis and the striped stern edge. */
+static void draw_ship_deck(const lgrScene *s, const double td[3])
+{
+    SurfaceColours sc = surface_colours(s);
+    double xy[LGR_SHIP_NPOLY][2], ctr[2] = { 0, 0 };
+    lgr_ship_outline(xy);
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++) {
+        ctr[0] += xy[i][0] / LGR_SHIP_NPOLY;
+        ctr[1] += xy[i][1] / LGR_SHIP_NPOLY;
+    }
+    /* the deck; stencil 1 marks where shadows may fall */
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColor3fv(sc.on);
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++)
+        glVertex3d(xy[i][0], xy[i][1], 0);
+    glEnd();
+    glDisable(GL_STENCIL_TEST);
+
+    glBegin(GL_QUADS);
+    /* checker tiles in the landing area, +-30 m around the target */
+    double half = sc.half_width, tx = floor(td[0] / 2) * 2, T = 30;
+    for (double x = tx - T; x < tx + T; x += 2)
+        for (double y = -12; y < half; y += 2) {
+            double y0 = fmax(y, -half), y1 = fmin(y + 2, half);
+            int odd = ((int)floor(x / 2) + (int)floor(y / 2)) & 1;
+            if (!odd || !inside_poly(xy, x, y0) || !inside_poly(xy, x + 2, y0)
+                || !inside_poly(xy, x, y1) || !inside_poly(xy, x + 2, y1))
+                continue;
+            double fade = 1.0 - fabs(x + 1 - td[0]) / T;
+            float k = (float)(1.0 + 0.10 * fade);
+            float c[3] = { sc.on[0] * k, sc.on[1] * k, sc.on[2] * k };
+            ground_rect(x, y0, x + 2, y1, 0, c);
+        }
+    glColor3fv(sc.mark);
+    /* deck edge lines, 0.4..1.2 m inside the edge */
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++) {
+        const double *a = xy[i], *b = xy[(i + 1) % LGR_SHIP_NPOLY];
+        double d[2] = { b[0] - a[0], b[1] - a[1] }, n = sqrt(d[0] * d[0] + d[1] * d[1]);
+        double in[2] = { -d[1] / n, d[0] / n };
+        if (in[0] * (ctr[0] - a[0]) + in[1] * (ctr[1] - a[1]) < 0) { in[0] = -in[0]; in[1] = -in[1]; }
+        double pa[2] = { a[0] + 0.8 * in[0], a[1] + 0.8 * in[1] }, pb[2] = { b[0] + 0.8 * in[0], b[1] + 0.8 * in[1] };
+        strip(pa, pb, 0.4);
+    }
+    /* the angled deck: landing area edges and the dashed centreline */
+    double xa, xb, xa2, xb2;
+    for (int e = -1; e <= 1; e += 2)
+        if (poly_x_range(xy, e * (half - 0.35), &xa, &xb) && poly_x_range(xy, e * (half + 0.35), &xa2, &xb2))
+            quad_xy(fmax(xa, xa2) + 1.2, e * half - 0.35, fmin(xb, xb2) - 1.2, e * half + 0.35, 0);
+    if (poly_x_range(xy, 0, &xa, &xb))
+        for (double x = xa + 3; x + 6 < xb - 2; x += 12)
+            quad_xy(x, -0.3, x + 6, 0.3, 0);
+    /* the bow's (catapult) centreline along the ship's axis, yellow dashes */
+    static const float yellow[3] = { 0.95f, 0.80f, 0.15f };
+    glColor3fv(yellow);
+    for (double sx = 200; sx < 322; sx += 12) {
+        double p0[2], p1[2];
+        lgr_ship_point(sx, 0, p0);
+        lgr_ship_point(sx + 6, 0, p1);
+        strip(p0, p1, 0.3);
+    }
+    /* a red-and-white striped stern edge (the round-down) */
+    for (int k = 0; k < 14; k++) {
+        double p0[2], p1[2];
+        lgr_ship_point(1.0, -26 + 4.0 * k, p0);
+        lgr_ship_point(1.0, -26 + 4.0 * (k + 1), p1);
+        if (k & 1) glColor3fv(sc.mark); else glColor3f(0.75f, 0.12f, 0.10f);
+        strip(p0, p1, 0.6);
+    }
+    glEnd();
+}
+
+/* Yellow lines on the surface along the ends of each obstacle's footprint. */
+static void draw_obstacle_marks(const lgrScene *s)
+{
+    if (s->nobstacles == 0)
+        return;
+    glColor3fv(obstacle_edge);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < s->nobstacles; i++) {
+        const lgrObstacle *o = &s->obstacles[i];
+        double x0 = o->section[0][0], x1 = o->section[o->nsection - 1][0], w = 0.12;
+        quad_xy(x0 - w, o->y_min_m - w, x0, o->y_max_m + w, 0);
+        quad_xy(x1, o->y_min_m - w, x1 + w, o->y_max_m + w, 0);
+        quad_xy(x0, o->y_min_m - w, x1, o->y_min_m, 0);
+        quad_xy(x0, o->y_max_m, x1, o->y_max_m + w, 0);
+    }
+    glEnd();
+}
+
+/* The surface and what lies on it, drawn without depth (nothing is under it)
+ * so markings and shadows need no polygon offset: the sea (world axes) for a
+ * ship, then the runway or the deck in the surface's frame. */
+static void draw_ground(const lgrScene *s, const lgrFrame *f, const lgrCamera *cam)
+{
+    double td[3], m[16];
+    lgr_world_to_deck(f, cam->target, td);
+    lgr_surface_matrix(f, m);
+    glPushMatrix();
+    glMultMatrixd(m);
+    if (s->is_ship)
+        draw_ship_deck(s, td);
+    else
+        draw_runway(s, td);
+    draw_obstacle_marks(s);
+    glPopMatrix();
+    if (s->is_ship) {   /* sea, then the hull over it, only where the deck is not */
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_EQUAL, 0, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        draw_sea(s, f, cam);
+        glPushMatrix();
+        glMultMatrixd(m);
+        draw_ship_hull(s, f, cam);
+        glPopMatrix();
+        glDisable(GL_STENCIL_TEST);
+    }
 }
 
 /* Sky gradient above the horizon only (a full-screen quad costs ~3 ms). */
@@ -379,17 +740,26 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
     glFogf(GL_FOG_START, 150.0f);
     glFogf(GL_FOG_END, 1400.0f);
     glFogfv(GL_FOG_COLOR, (const float[4]){ sky_horizon[0], sky_horizon[1], sky_horizon[2], 1 });
-    draw_ground(s, cam);
+    draw_ground(s, f, cam);
 
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    /* planar shadow: project the casters along the sun onto the surface; the
-     * stencil lets each pixel darken only once */
-    double h = s->surface_height_m, d[3] = { sun_dir[0], sun_dir[1], sun_dir[2] };
-    double sm[16] = { 1, 0, 0, 0,  0, 1, 0, 0,  -d[0] / d[2], -d[1] / d[2], 0, 0,
-                      d[0] / d[2] * h, d[1] / d[2] * h, h, 1 };
+    /* planar shadow: project the casters along the sun onto the surface plane
+     * (n.x = c, the deck's z = 0); the stencil lets each pixel darken only
+     * once, and on a ship only on the deck (stencil 1) */
+    double sm[16], dm[16], L[3] = { sun_dir[0], sun_dir[1], sun_dir[2] };
+    lgr_surface_matrix(f, dm);
+    double nrm[3] = { dm[8], dm[9], dm[10] }, c0 = nrm[0] * dm[12] + nrm[1] * dm[13] + nrm[2] * dm[14];
+    double nl = nrm[0] * L[0] + nrm[1] * L[1] + nrm[2] * L[2];
+    if (fabs(nl) < 1e-6) nl = 1e-6;
+    for (int c = 0; c < 3; c++)
+        for (int r = 0; r < 4; r++)
+            sm[c * 4 + r] = r < 3 ? (r == c) - L[r] * nrm[c] / nl : 0;
+    for (int r = 0; r < 3; r++)
+        sm[12 + r] = L[r] * c0 / nl;
+    sm[15] = 1;
     glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 0, 0xff);
+    glStencilFunc(GL_EQUAL, s->is_ship ? 1 : 0, 0xff);
     glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -416,6 +786,13 @@ void lgr_gl_draw(lgrGL *g, const lgrScene *s, const lgrFrame *f, const lgrCamera
     glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     glEnableClientState(GL_COLOR_ARRAY);
     draw_casters(g, s, f, true);
+    if (g->obstacles.id || g->island.id) {   /* solids on the surface, in its frame */
+        glPushMatrix();
+        glMultMatrixd(dm);
+        draw_vbo(g->obstacles, true);
+        draw_vbo(g->island, true);
+        glPopMatrix();
+    }
     if (o->force_arrows) {   /* on top of everything: the arrow starts inside the tyre */
         glDisable(GL_DEPTH_TEST);
         draw_arrows(g, s, f, o->arrow_m_per_n);

@@ -79,9 +79,37 @@ typedef struct lgrCameraDef {    /* a camera listed in scene.json */
     double eye_offset_m[3], target_offset_m[3];
 } lgrCameraDef;
 
+/* An obstacle on the surface, in deck axes: a convex top profile (x along the
+ * runway, h height above the surface) extruded across y_min_m..y_max_m. */
+typedef struct lgrObstacle {
+    char name[LGR_NAME];
+    double y_min_m, y_max_m;
+    double (*section)[2];    /* nsection points [x, h] */
+    int nsection;
+} lgrObstacle;
+
+/* The carrier flight deck drawn for surface kind "deck", in deck axes: the
+ * landing (angled-deck) centreline is the deck x axis, y = 0. */
+#define LGR_SHIP_LENGTH_M 330.0
+#define LGR_SHIP_BEAM_M 77.0
+#define LGR_SHIP_ANGLE_DEG 9.0       /* ship's axis to starboard of the landing line */
+#define LGR_SHIP_STERN_X_M (-55.0)   /* landing line crosses the stern here */
+#define LGR_SHIP_FREEBOARD_M 18.0    /* the sea is this far below the deck at rest */
+#define LGR_SHIP_LANDING_HALF_M 11.5 /* half width of the landing area */
+#define LGR_SHIP_NPOLY 12
+/* The deck outline, convex, corners in order around it, in deck axes (z = 0). */
+void lgr_ship_outline(double xy[LGR_SHIP_NPOLY][2]);
+/* Ship axes (s forward from the stern along the ship's axis, t to starboard)
+ * to deck x, y. */
+void lgr_ship_point(double s_m, double t_m, double xy[2]);
+
 typedef struct lgrScene {
     char scenario[LGR_NAME], model[LGR_NAME], surface_kind[32];
     double surface_height_m, friction;
+    bool is_ship;            /* surface kind "deck" (or "ship"): draw a carrier deck */
+    int deck_col[7];         /* states.csv columns of the surface body's pose, -1 if absent */
+    bool has_deck_pose;      /* deck x, y, z columns present: the surface moves */
+    lgrObstacle *obstacles; int nobstacles;
     double af_length_m, af_span_m, af_height_m, af_nose_x_m;
     int airframe_body;       /* -1 if none */
     lgrBody *bodies; int nbodies;
@@ -103,6 +131,8 @@ typedef struct lgrGearState {
 
 typedef struct lgrFrame {
     double t_s;
+    lgrPose surface;         /* surface frame (deck axes to world): the deck pose
+                                offset by surface height_m, or z = height_m if fixed */
     lgrPose *pose;           /* nbodies */
     lgrGearState *gear;      /* ngears */
 } lgrFrame;
@@ -111,6 +141,14 @@ int lgr_frame_alloc(const lgrScene *s, lgrFrame *f);
 void lgr_frame_free(lgrFrame *f);
 /* Poses at time t: positions lerped, quaternions slerped between rows. */
 void lgr_frame_sample(const lgrScene *s, double t, lgrFrame *f);
+
+/* The surface frame of f as a column-major matrix (deck axes to world). */
+void lgr_surface_matrix(const lgrFrame *f, double m[16]);
+/* World z of the surface plane at world (x, y): the deck height below a point. */
+double lgr_surface_z_at(const lgrFrame *f, double x, double y);
+/* World point to deck axes and back. */
+void lgr_world_to_deck(const lgrFrame *f, const double w[3], double d[3]);
+void lgr_deck_to_world(const lgrFrame *f, const double d[3], double w[3]);
 
 /* ---- camera.c: column-major 4x4 matrices as OpenGL expects */
 typedef struct lgrCamera {

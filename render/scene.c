@@ -54,6 +54,63 @@ static int add_gear(lgrScene *s, const char *name)
     return s->ngears++;
 }
 
+static void parse_obstacles(lgrScene *s, const lgJson *obs)
+{
+    if (!obs || obs->type != lg_json_array || obs->n == 0)
+        return;
+    s->obstacles = calloc((size_t)obs->n, sizeof *s->obstacles);
+    if (!s->obstacles)
+        return;
+    for (int i = 0; i < obs->n; i++) {
+        const lgJson *o = &obs->items[i];
+        const lgJson *sec = lg_json_get(o, "section");
+        if (o->type != lg_json_object || !sec || sec->type != lg_json_array || sec->n < 2)
+            continue;
+        lgrObstacle *d = &s->obstacles[s->nobstacles];
+        d->section = calloc((size_t)sec->n, sizeof *d->section);
+        if (!d->section)
+            continue;
+        for (int k = 0; k < sec->n; k++) {
+            const lgJson *pt = &sec->items[k];
+            if (pt->type != lg_json_array || pt->n != 2 || !isfinite(pt->items[0].number)
+                || !isfinite(pt->items[1].number))
+                continue;
+            d->section[d->nsection][0] = pt->items[0].number;
+            d->section[d->nsection][1] = fmax(0.0, pt->items[1].number);
+            d->nsection++;
+        }
+        copy_str(d->name, sizeof d->name, lg_json_string_or(o, "name", "obstacle"));
+        d->y_min_m = lg_json_number_or(o, "y_min_m", -5.0);
+        d->y_max_m = lg_json_number_or(o, "y_max_m", 5.0);
+        if (d->nsection < 2 || !(d->y_max_m > d->y_min_m)) {
+            free(d->section);
+            memset(d, 0, sizeof *d);
+            continue;
+        }
+        s->nobstacles++;
+    }
+}
+
+void lgr_ship_point(double s_m, double t_m, double xy[2])
+{
+    double a = LGR_SHIP_ANGLE_DEG * M_PI / 180, c = cos(a), sn = sin(a);
+    /* the landing line (deck y = 0) crosses the stern 4 m to starboard of the ship's axis */
+    double t0 = 4.0, ox = LGR_SHIP_STERN_X_M + t0 * sn, oy = -t0 * c;
+    xy[0] = ox + s_m * c - t_m * sn;
+    xy[1] = oy + s_m * sn + t_m * c;
+}
+
+void lgr_ship_outline(double xy[LGR_SHIP_NPOLY][2])
+{
+    /* ship axes: s forward from the stern, t to starboard; a convex flight
+     * deck with the angled-deck sponson to port and the island side straight */
+    static const double st[LGR_SHIP_NPOLY][2] = {
+        { 0, -26 }, { 0, 30 }, { 12, 36 }, { 262, 36 }, { 310, 26 }, { 330, 8 },
+        { 330, -10 }, { 290, -32 }, { 200, -41 }, { 70, -41 }, { 15, -34 }, { 2, -28.5 } };
+    for (int i = 0; i < LGR_SHIP_NPOLY; i++)
+        lgr_ship_point(st[i][0], st[i][1], xy[i]);
+}
+
 static void parse_cameras(lgrScene *s, const lgJson *cams)
 {
     if (!cams || cams->type != lg_json_array || cams->n == 0)
@@ -112,6 +169,10 @@ int lgr_scene_load(const char *run_dir, lgrScene *s, char *err, size_t errlen)
     copy_str(s->surface_kind, sizeof s->surface_kind, lg_json_string_or(surf, "kind", "runway"));
     s->surface_height_m = lg_json_number_or(surf, "height_m", 0.0);
     s->friction = lg_json_number_or(surf, "friction", 0.8);
+    s->is_ship = strcmp(s->surface_kind, "deck") == 0 || strcmp(s->surface_kind, "ship") == 0;
+    char deck_body[LGR_NAME];
+    copy_str(deck_body, sizeof deck_body, lg_json_string_or(surf, "body", "deck"));
+    parse_obstacles(s, lg_json_get(root, "obstacles"));
     const lgJson *af = lg_json_get(root, "airframe");
     s->af_length_m = lg_json_number_or(af, "length_m", 8.86);
     s->af_span_m = lg_json_number_or(af, "span_m", 4.3);
@@ -184,6 +245,12 @@ int lgr_scene_load(const char *run_dir, lgrScene *s, char *err, size_t errlen)
             snprintf(col, sizeof col, "%s.%s", s->bodies[i].name, pose_sfx[k]);
             s->bodies[i].col[k] = lg_csv_col(s->states, col);
         }
+    /* the surface's pose: fixed when its position columns are missing */
+    for (int k = 0; k < 7; k++) {
+        snprintf(col, sizeof col, "%s.%s", deck_body, pose_sfx[k]);
+        s->deck_col[k] = deck_body[0] ? lg_csv_col(s->states, col) : -1;
+    }
+    s->has_deck_pose = s->deck_col[0] >= 0 && s->deck_col[1] >= 0 && s->deck_col[2] >= 0;
     static const char *xyz[3] = { "x", "y", "z" };
     for (int i = 0; i < s->ngears; i++) {
         lgrGear *g = &s->gears[i];
@@ -209,6 +276,9 @@ int lgr_scene_load(const char *run_dir, lgrScene *s, char *err, size_t errlen)
 
 void lgr_scene_free(lgrScene *s)
 {
+    for (int i = 0; i < s->nobstacles; i++)
+        free(s->obstacles[i].section);
+    free(s->obstacles);
     free(s->bodies);
     free(s->gears);
     free(s->cameras);
@@ -280,6 +350,53 @@ static bool vec3(const lgCsv *c, const int cols[3], int i, int j, double u, doub
     return ok;
 }
 
+/* Pose from columns cols (x y z qw qx qy qz) at the lerp point. */
+static void sample_pose(const lgCsv *c, const int cols[7], int lo, int hi, double u, lgrPose *p)
+{
+    p->valid = vec3(c, cols, lo, hi, u, p->p);
+    double qa[4] = { 1, 0, 0, 0 }, qb[4] = { 1, 0, 0, 0 };
+    bool qok = true;
+    for (int k = 0; k < 4; k++) {
+        if (cols[3 + k] < 0) { qok = false; break; }
+        qa[k] = lg_csv_at(c, lo, cols[3 + k]);
+        qb[k] = lg_csv_at(c, hi, cols[3 + k]);
+    }
+    if (qok && isfinite(qa[0] + qa[1] + qa[2] + qa[3] + qb[0] + qb[1] + qb[2] + qb[3]))
+        slerp(qa, qb, u, p->q);
+    else { p->q[0] = 1; p->q[1] = p->q[2] = p->q[3] = 0; }
+}
+
+void lgr_surface_matrix(const lgrFrame *f, double m[16])
+{
+    lgr_pose_matrix(f->surface.p, f->surface.q, m);
+}
+
+void lgr_world_to_deck(const lgrFrame *f, const double w[3], double d[3])
+{
+    const double *q = f->surface.q;
+    double qc[4] = { q[0], -q[1], -q[2], -q[3] };
+    double r[3] = { w[0] - f->surface.p[0], w[1] - f->surface.p[1], w[2] - f->surface.p[2] };
+    lgr_quat_rotate(qc, r, d);
+}
+
+void lgr_deck_to_world(const lgrFrame *f, const double d[3], double w[3])
+{
+    lgr_quat_rotate(f->surface.q, d, w);
+    for (int k = 0; k < 3; k++)
+        w[k] += f->surface.p[k];
+}
+
+double lgr_surface_z_at(const lgrFrame *f, double x, double y)
+{
+    static const double ez[3] = { 0, 0, 1 };
+    double n[3];
+    lgr_quat_rotate(f->surface.q, ez, n);
+    const double *p = f->surface.p;
+    if (fabs(n[2]) < 1e-6)   /* a deck on its side: no height below */
+        return p[2];
+    return p[2] - (n[0] * (x - p[0]) + n[1] * (y - p[1])) / n[2];
+}
+
 void lgr_frame_sample(const lgrScene *s, double t, lgrFrame *f)
 {
     const lgCsv *c = s->states;
@@ -298,21 +415,23 @@ void lgr_frame_sample(const lgrScene *s, double t, lgrFrame *f)
     double ta = lg_csv_at(c, lo, 0), tb = lg_csv_at(c, hi, 0);
     double u = (hi != lo && tb > ta) ? (t - ta) / (tb - ta) : 0.0;
     f->t_s = t;
-    for (int b = 0; b < s->nbodies; b++) {
-        const lgrBody *bd = &s->bodies[b];
-        lgrPose *p = &f->pose[b];
-        p->valid = vec3(c, bd->col, lo, hi, u, p->p);
-        double qa[4] = { 1, 0, 0, 0 }, qb[4] = { 1, 0, 0, 0 };
-        bool qok = true;
-        for (int k = 0; k < 4; k++) {
-            if (bd->col[3 + k] < 0) { qok = false; break; }
-            qa[k] = lg_csv_at(c, lo, bd->col[3 + k]);
-            qb[k] = lg_csv_at(c, hi, bd->col[3 + k]);
-        }
-        if (qok && isfinite(qa[0] + qa[1] + qa[2] + qa[3] + qb[0] + qb[1] + qb[2] + qb[3]))
-            slerp(qa, qb, u, p->q);
-        else { p->q[0] = 1; p->q[1] = p->q[2] = p->q[3] = 0; }
+    for (int b = 0; b < s->nbodies; b++)
+        sample_pose(c, s->bodies[b].col, lo, hi, u, &f->pose[b]);
+    /* the surface frame: the deck pose (a missing or unparsable row keeps it
+     * fixed), then the surface's height_m along the deck's z */
+    lgrPose *sp = &f->surface;
+    if (s->has_deck_pose)
+        sample_pose(c, s->deck_col, lo, hi, u, sp);
+    if (!s->has_deck_pose || !sp->valid) {
+        sp->p[0] = sp->p[1] = sp->p[2] = 0;
+        sp->q[0] = 1; sp->q[1] = sp->q[2] = sp->q[3] = 0;
     }
+    if (s->surface_height_m != 0) {
+        double off[3] = { 0, 0, s->surface_height_m }, w[3];
+        lgr_quat_rotate(sp->q, off, w);
+        for (int k = 0; k < 3; k++) sp->p[k] += w[k];
+    }
+    sp->valid = true;
     for (int g = 0; g < s->ngears; g++) {
         const lgrGear *gd = &s->gears[g];
         lgrGearState *gs = &f->gear[g];

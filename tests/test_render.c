@@ -1,6 +1,7 @@
-/* test_render.c - off-screen frames from the synthetic fixture run
- * tests/data/render/hl20_synth (written by gen_fixture.py). Run from the
- * repository root. */
+/* test_render.c - off-screen frames from the synthetic fixture runs
+ * tests/data/render/hl20_synth (a runway) and tests/data/render/deck_synth (a
+ * tilted ship's deck with an obstacle), written by gen_fixture.py. Run from
+ * the repository root. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
 #include <png.h>
@@ -19,6 +20,7 @@
 #include "../render/lg_render_internal.h"
 
 #define FIXTURE "tests/data/render/hl20_synth"
+#define DECK_FIXTURE "tests/data/render/deck_synth"
 #define W 640
 #define H 360
 
@@ -57,6 +59,32 @@ static void make_run(const char *name, bool no_wheel, char *dir, size_t n)
             char *q = strstr(p, "\"shape\": \"wheel\"");
             assert_non_null(q);
             memcpy(q + 9, "\"none\" ", 7);   /* same length, unknown shapes are not drawn */
+        }
+        write_text(dst, text, len);
+        free(text);
+    }
+}
+
+/* Copies fixture `src` into tmp_root/name; if `from` is given its first
+ * occurrence in scene.json is replaced by `to` (same length). */
+static void copy_run(const char *src_dir, const char *name, const char *from, const char *to,
+                     char *dir, size_t n)
+{
+    snprintf(dir, n, "%s/%s", tmp_root, name);
+    assert_int_equal(lgr_mkdirs(dir), 0);
+    static const char *files[] = { "scene.json", "states.csv", "timeseries.csv" };
+    for (int i = 0; i < 3; i++) {
+        char src[512], dst[512];
+        size_t len;
+        snprintf(src, sizeof src, "%s/%s", src_dir, files[i]);
+        snprintf(dst, sizeof dst, "%s/%s", dir, files[i]);
+        char *text = slurp(src, &len);
+        assert_non_null(text);
+        if (from && i == 0) {
+            char *p = strstr(text, from);
+            assert_non_null(p);
+            assert_int_equal(strlen(from), strlen(to));
+            memcpy(p, to, strlen(to));
         }
         write_text(dst, text, len);
         free(text);
@@ -205,6 +233,183 @@ static void test_side_camera_shows_wheel(void **state)
     lgr_scene_free(&sc);
 }
 
+/* The deck pose of deck_synth: sampled and interpolated, and the helpers
+ * agree with it; the runway fixture (no deck columns) keeps a fixed surface. */
+static void test_deck_pose_sampling(void **state)
+{
+    (void)state;
+    lgrScene sc;
+    char err[256];
+    assert_int_equal(lgr_scene_load(DECK_FIXTURE, &sc, err, sizeof err), 0);
+    assert_true(sc.has_deck_pose);
+    assert_true(sc.is_ship);
+    assert_int_equal(sc.nobstacles, 1);
+    assert_string_equal(sc.obstacles[0].name, "ramp");
+    assert_int_equal(sc.obstacles[0].nsection, 11);
+    assert_true(sc.obstacles[0].y_min_m == -3.0 && sc.obstacles[0].y_max_m == 3.0);
+    lgrFrame f;
+    assert_int_equal(lgr_frame_alloc(&sc, &f), 0);
+    const lgCsv *c = sc.states;
+    double t = 0.5 * (lg_csv_at(c, 10, 0) + lg_csv_at(c, 11, 0));
+    lgr_frame_sample(&sc, t, &f);
+    assert_true(f.surface.valid);
+    assert_true(fabs(f.surface.p[2] - 0.25) < 1e-12);
+    /* roll 2.5 deg + 2 deg/s, pitch 1.5 deg: the deck's z axis in world */
+    double roll = (2.5 + 2.0 * t) * M_PI / 180, pitch = 1.5 * M_PI / 180;
+    double ez[3] = { 0, 0, 1 }, n[3];
+    lgr_quat_rotate(f.surface.q, ez, n);
+    double nx = cos(roll) * sin(pitch), ny = -sin(roll), nz = cos(roll) * cos(pitch);
+    assert_true(fabs(n[0] - nx) < 1e-6 && fabs(n[1] - ny) < 1e-6 && fabs(n[2] - nz) < 1e-6);
+    /* a point on the deck plane maps to the surface height there */
+    double d[3] = { 12.0, -30.0, 0.0 }, w[3], back[3];
+    lgr_deck_to_world(&f, d, w);
+    assert_true(fabs(lgr_surface_z_at(&f, w[0], w[1]) - w[2]) < 1e-9);
+    lgr_world_to_deck(&f, w, back);
+    for (int k = 0; k < 3; k++)
+        assert_true(fabs(back[k] - d[k]) < 1e-9);
+    lgr_frame_free(&f);
+    lgr_scene_free(&sc);
+
+    assert_int_equal(lgr_scene_load(FIXTURE, &sc, err, sizeof err), 0);
+    assert_false(sc.has_deck_pose);
+    assert_int_equal(sc.nobstacles, 0);
+    assert_int_equal(lgr_frame_alloc(&sc, &f), 0);
+    lgr_frame_sample(&sc, 0.1, &f);
+    assert_true(f.surface.q[0] == 1 && f.surface.p[2] == sc.surface_height_m);
+    assert_true(lgr_surface_z_at(&f, 50, -20) == sc.surface_height_m);
+    lgr_frame_free(&f);
+    lgr_scene_free(&sc);
+}
+
+static const unsigned char *px_at(const Image *im, double x, double y)
+{
+    int ix = (int)floor(x), iy = (int)floor(y);
+    if (ix < 0 || iy < 0 || ix >= im->w || iy >= im->h)
+        return NULL;
+    return im->rgb + ((size_t)iy * (size_t)im->w + (size_t)ix) * 3;
+}
+
+/* blue sea vs the grey deck (and its white lines) */
+static bool is_sea(const unsigned char *p)
+{
+    return p[2] - p[0] > 30;
+}
+
+/* The side camera of the rolled and pitched deck: the starboard deck edge,
+ * with the sea beyond it, is where the camera math puts the deck-frame edge,
+ * and the flat-surface prediction is well away from it. */
+static void test_tilted_deck_where_camera_says(void **state)
+{
+    (void)state;
+    char dir[512], png[640];
+    copy_run(DECK_FIXTURE, "deck", NULL, NULL, dir, sizeof dir);
+    render(dir, "side", false, 2);
+    lgrScene sc;
+    char err[256];
+    assert_int_equal(lgr_scene_load(dir, &sc, err, sizeof err), 0);
+    lgrFrame fr, flat;
+    assert_int_equal(lgr_frame_alloc(&sc, &fr), 0);
+    assert_int_equal(lgr_frame_alloc(&sc, &flat), 0);
+    for (int k = 0; k < 2; k++) {   /* frame 1 is between states.csv rows */
+        double t = lg_csv_at(sc.states, 0, 0) + k / 30.0;
+        lgr_frame_sample(&sc, t, &fr);
+        lgr_frame_sample(&sc, t, &flat);
+        memset(&flat.surface, 0, sizeof flat.surface);   /* the old fixed surface */
+        flat.surface.q[0] = 1;
+        flat.surface.valid = true;
+        lgrCamera cam, cam_flat;
+        assert_int_equal(lgr_camera_setup(&sc, &fr, "side", W, H, 0, &cam, err, sizeof err), 0);
+        assert_int_equal(lgr_camera_setup(&sc, &flat, "side", W, H, 0, &cam_flat, err, sizeof err), 0);
+        snprintf(png, sizeof png, "%s/frames/side/frame_%05d.png", dir, k);
+        Image im = read_png(png);
+        assert_non_null(im.rgb);
+        double xy[LGR_SHIP_NPOLY][2];
+        lgr_ship_outline(xy);
+        /* starboard edge: outline corners 2 -> 3; the airframe hides the middle */
+        int checked = 0, ok = 0, far_from_flat = 0;
+        for (int i = 0; i <= 400; i++) {
+            double u = i / 400.0, d[3] = { xy[2][0] + u * (xy[3][0] - xy[2][0]),
+                                           xy[2][1] + u * (xy[3][1] - xy[2][1]), 0 };
+            double wpt[3], wflat[3], px, py, fx, fy;
+            if (fabs(d[0] - fr.pose[sc.airframe_body].p[0]) < 14)
+                continue;
+            lgr_deck_to_world(&fr, d, wpt);
+            lgr_deck_to_world(&flat, d, wflat);
+            if (!lgr_camera_project(&cam, wpt, &px, &py) || !lgr_camera_project(&cam_flat, wflat, &fx, &fy))
+                continue;
+            if (px < 4 || px > W - 4 || py < 10 || py > H - 10)
+                continue;
+            const unsigned char *above = px_at(&im, px, py - 5), *below = px_at(&im, px, py + 5);
+            checked++;
+            ok += above && below && is_sea(above) && !is_sea(below);
+            far_from_flat += fabs(fy - py) > 8;
+        }
+        assert_true(checked > 50);
+        assert_true(ok >= checked * 9 / 10);
+        assert_true(far_from_flat == checked);   /* the test tells a tilted deck from a flat one */
+        free(im.rgb);
+    }
+    lgr_frame_free(&fr);
+    lgr_frame_free(&flat);
+    lgr_scene_free(&sc);
+}
+
+/* The obstacle's near end cap (in deck axes on the tilted deck) changes the
+ * pixels where it projects; the sky does not change. */
+static void test_obstacle_shows(void **state)
+{
+    (void)state;
+    char with[512], without[512], png[640];
+    copy_run(DECK_FIXTURE, "obst", NULL, NULL, with, sizeof with);
+    copy_run(DECK_FIXTURE, "noobst", "\"obstacles\"", "\"xbstacles\"", without, sizeof without);
+    render(with, "side", false, 1);
+    render(without, "side", false, 1);
+    lgrScene sc;
+    char err[256];
+    assert_int_equal(lgr_scene_load(with, &sc, err, sizeof err), 0);
+    assert_int_equal(sc.nobstacles, 1);
+    lgrFrame fr;
+    assert_int_equal(lgr_frame_alloc(&sc, &fr), 0);
+    lgr_frame_sample(&sc, lg_csv_at(sc.states, 0, 0), &fr);
+    lgrCamera cam;
+    assert_int_equal(lgr_camera_setup(&sc, &fr, "side", W, H, 0, &cam, err, sizeof err), 0);
+    /* the inner part of the cap: x 6.3..7.7, height 0.04..0.17 (z up is -z) */
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (int k = 0; k < 4; k++) {
+        double d[3] = { k & 1 ? 7.7 : 6.3, -3.0, k & 2 ? -0.17 : -0.04 }, w[3], px, py;
+        lgr_deck_to_world(&fr, d, w);
+        assert_true(lgr_camera_project(&cam, w, &px, &py));
+        x0 = fmin(x0, px); x1 = fmax(x1, px); y0 = fmin(y0, py); y1 = fmax(y1, py);
+    }
+    assert_true(x1 - x0 > 20 && y1 - y0 > 3);
+    assert_true(x0 > 0 && x1 < W && y0 > 0 && y1 < H);
+    snprintf(png, sizeof png, "%s/frames/side/frame_00000.png", with);
+    Image a = read_png(png);
+    snprintf(png, sizeof png, "%s/frames/side/frame_00000.png", without);
+    Image b = read_png(png);
+    assert_non_null(a.rgb);
+    assert_non_null(b.rgb);
+    int changed = 0, total = 0;
+    for (int y = (int)ceil(y0); y <= (int)floor(y1); y++)
+        for (int x = (int)ceil(x0); x <= (int)floor(x1); x++) {
+            const unsigned char *pa = a.rgb + ((size_t)y * W + x) * 3, *pb = b.rgb + ((size_t)y * W + x) * 3;
+            changed += abs(pa[0] - pb[0]) + abs(pa[1] - pb[1]) + abs(pa[2] - pb[2]) > 30;
+            total++;
+        }
+    assert_true(total > 40);
+    assert_true(changed > total * 8 / 10);
+    int sky_diff = 0;
+    for (int y = 2; y < 20; y++)
+        for (int x = W - 30; x < W - 2; x++)
+            for (int k = 0; k < 3; k++)
+                sky_diff = fmax(sky_diff, abs(a.rgb[((size_t)y * W + x) * 3 + k] - b.rgb[((size_t)y * W + x) * 3 + k]));
+    assert_true(sky_diff <= 2);
+    free(a.rgb);
+    free(b.rgb);
+    lgr_frame_free(&fr);
+    lgr_scene_free(&sc);
+}
+
 static void test_deterministic(void **state)
 {
     (void)state;
@@ -216,6 +421,29 @@ static void test_deterministic(void **state)
     for (int k = 0; k < 3; k++) {
         snprintf(p1, sizeof p1, "%s/frames/gear_left_main/frame_%05d.png", d1, k);
         snprintf(p2, sizeof p2, "%s/frames/gear_left_main/frame_%05d.png", d2, k);
+        size_t l1, l2;
+        char *a = slurp(p1, &l1), *b = slurp(p2, &l2);
+        assert_non_null(a);
+        assert_non_null(b);
+        assert_int_equal(l1, l2);
+        assert_memory_equal(a, b, l1);
+        free(a);
+        free(b);
+    }
+}
+
+/* The moving deck, sea and obstacle are as repeatable as the runway. */
+static void test_deck_deterministic(void **state)
+{
+    (void)state;
+    char d1[512], d2[512], p1[640], p2[640];
+    copy_run(DECK_FIXTURE, "ddet1", NULL, NULL, d1, sizeof d1);
+    copy_run(DECK_FIXTURE, "ddet2", NULL, NULL, d2, sizeof d2);
+    render(d1, "chase", true, 3);
+    render(d2, "chase", true, 3);
+    for (int k = 0; k < 3; k++) {
+        snprintf(p1, sizeof p1, "%s/frames/chase/frame_%05d.png", d1, k);
+        snprintf(p2, sizeof p2, "%s/frames/chase/frame_%05d.png", d2, k);
         size_t l1, l2;
         char *a = slurp(p1, &l1), *b = slurp(p2, &l2);
         assert_non_null(a);
@@ -315,6 +543,10 @@ int main(void)
         cmocka_unit_test(test_frame_size_and_not_blank),
         cmocka_unit_test(test_side_camera_shows_wheel),
         cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_deck_pose_sampling),
+        cmocka_unit_test(test_tilted_deck_where_camera_says),
+        cmocka_unit_test(test_obstacle_shows),
+        cmocka_unit_test(test_deck_deterministic),
         cmocka_unit_test(test_bad_camera_is_an_error),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

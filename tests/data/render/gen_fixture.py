@@ -3,12 +3,18 @@
 an HL-20-like airframe rolling at 20 m/s that drops 0.3 m onto the runway,
 three gears compressing, wheels spinning up. Not physics, just plausible
 kinematics in the file formats the simulator writes.
-usage: gen_fixture.py OUT_DIR [duration_s] [rate_hz]"""
+With --deck (tests/data/render/deck_synth) the surface is a ship's deck whose
+pose is in states.csv (lowered 0.25 m, rolled 2.5 deg rising 2 deg/s, pitched
+1.5 deg), and scene.json has a 0.3 m high, 6 m wide ramp-topped obstacle
+ahead of the nose at x = 6..8 m in deck axes.
+usage: gen_fixture.py OUT_DIR [duration_s] [rate_hz] [--deck]"""
 import json, math, os, sys
 
-out = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "hl20_synth")
-dur = float(sys.argv[2]) if len(sys.argv) > 2 else 0.6
-rate = float(sys.argv[3]) if len(sys.argv) > 3 else 100.0
+deck = "--deck" in sys.argv
+args = [a for a in sys.argv[1:] if a != "--deck"]
+out = args[0] if len(args) > 0 else os.path.join(os.path.dirname(__file__), "deck_synth" if deck else "hl20_synth")
+dur = float(args[1]) if len(args) > 1 else 0.6
+rate = float(args[2]) if len(args) > 2 else 100.0
 os.makedirs(out, exist_ok=True)
 
 gears = {  # strut top in body axes, wheel radius
@@ -28,6 +34,11 @@ scene = {"scenario": "synthetic_drop", "model": "HL-20",
          "surface": {"kind": "runway", "friction": 0.8, "height_m": 0.0},
          "airframe": {"body": "airframe", "length_m": 8.86, "span_m": 4.3, "height_m": 2.3, "nose_x_m": 4.5},
          "bodies": bodies, "gears": list(gears)}
+if deck:
+    scene["scenario"] = "synthetic_deck"
+    scene["surface"] = {"kind": "deck", "body": "deck", "friction": 0.8, "height_m": 0.0}
+    section = [[6.0, 0.0], [6.0, 0.2]] + [[6.0 + 2.0 * k / 8, 0.2 + 0.1 * math.sin(math.pi / 2 * k / 8)] for k in range(1, 9)] + [[8.0, 0.0]]
+    scene["obstacles"] = [{"name": "ramp", "y_min_m": -3.0, "y_max_m": 3.0, "section": section}]
 with open(os.path.join(out, "scene.json"), "w") as f:
     json.dump(scene, f, indent=1)
 
@@ -47,7 +58,7 @@ pitch = math.radians(2.0)
 wheel_z0 = 1.5   # wheel centre below strut top, fully extended
 fmt = lambda v: "%.9g" % v
 hdr, rows, ts_hdr, ts_rows = ["t_s"], [], ["t_s", "airframe.height_m"], []
-names = [b["name"] for b in bodies]
+names = [b["name"] for b in bodies] + (["deck"] if deck else [])
 for n in names:
     hdr += [n + s for s in (".x_m", ".y_m", ".z_m", ".qw", ".qx", ".qy", ".qz")]
 for g in gears:
@@ -77,6 +88,9 @@ for i in range(n_rows):
         r = qrot(qa, v)
         return (P[0] + r[0], P[1] + r[1], P[2] + r[2])
     put("airframe", P, qa)
+    if deck:   # deck axes to world: roll about x, then pitch about y
+        roll, dpitch = math.radians(2.5 + 2.0 * t), math.radians(1.5)
+        put("deck", (0.0, 0.0, 0.25), qmul(qy(dpitch), (math.cos(roll / 2), math.sin(roll / 2), 0.0, 0.0)))
     ts = {"t_s": t, "airframe.height_m": -cg_z}
     for g, (gx, gy, gz, r) in gears.items():
         s = stroke * {"left_main": 1.0, "right_main": 0.9, "nose": 0.8}[g]
