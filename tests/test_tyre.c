@@ -478,6 +478,26 @@ static void test_lateral_relaxation(void **state)
     ASSERT_NEAR(y, 0.0, 0.0);
 }
 
+/* The transient laws the simulator integrates settle to the steady laws of
+ * lg_tyre_forces: longitudinally exactly (-mu N f(sigma)), laterally in the
+ * small-slip-angle range (within 1% at 0.2 deg). */
+static void test_transient_settles_to_steady(void **state)
+{
+    (void)state;
+    lgTyreDef t = tyre_def();
+    const double v = 40.0, sigma = 0.1, dt = 0.001;
+    lgTyreInput in = rolling_input(v, v * (1.0 - sigma) / RADIUS);
+    in.lateral_speed_mps = v * tan(0.2 * M_PI / 180.0);
+    lgTyreOutput steady = lg_tyre_forces(&t, &in);
+    double u = 0.0, y = 0.0, dfx = 0.0, fx = 0.0, fy = 0.0;
+    for (int i = 0; i < 2000; i++) {
+        fx = lg_tyre_longitudinal_step(&t, &u, steady.normal_n, MU, v, in.spin_radps, dt, &dfx);
+        fy = lg_tyre_lateral_step(&t, &y, steady.normal_n, v, in.lateral_speed_mps, 1e9, dt);
+    }
+    ASSERT_REL(fx, steady.longitudinal_n, 1e-9);
+    ASSERT_REL(fy, steady.lateral_n, 0.01);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -495,6 +515,7 @@ int main(void)
         cmocka_unit_test(test_rolling_resistance),
         cmocka_unit_test(test_dlong_dspin),
         cmocka_unit_test(test_lateral_relaxation),
+        cmocka_unit_test(test_transient_settles_to_steady),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

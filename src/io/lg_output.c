@@ -245,17 +245,12 @@ static int write_scene(const lgSim *sim, const char *path)
         fprintf(f, "%s\n  {\"name\": ", i ? "," : "");
         json_str(f, o->name);
         fprintf(f, ", \"y_min_m\": %.6g, \"y_max_m\": %.6g, \"section\": [", ob->y_min_m, ob->y_max_m);
-        /* sample the top: 33 points across its length (bumps are arcs) */
-        double x0 = o->shape == lg_obstacle_box ? o->x_m - 0.5 * o->length_m : o->x_m;
-        double len = o->shape == lg_obstacle_profile ? o->profile_x_m[o->profile_count - 1] : o->length_m;
-        if (o->shape == lg_obstacle_profile)
-            x0 = o->x_m + o->profile_x_m[0], len -= o->profile_x_m[0];
-        if (o->shape == lg_obstacle_bump)
-            x0 = o->x_m - 0.5 * o->length_m;
+        /* sample the top over the obstacle's x bounds: 33 points (bumps are arcs) */
+        double x0 = ob->lo_m[0], len = ob->hi_m[0] - ob->lo_m[0], y = 0.5 * (ob->y_min_m + ob->y_max_m);
         for (int k = 0; k <= 32; k++) {
             double x = x0 + len * k / 32.0;
-            double y = 0.5 * (ob->y_min_m + ob->y_max_m);
-            fprintf(f, "%s[%.6g, %.6g]", k ? ", " : "", x, lg_obstacle_height_at(ob, fmin(fmax(x, x0 + 1e-9), x0 + len - 1e-9), y));
+            double inside = fmin(fmax(x, x0 + 1e-9), x0 + len - 1e-9); /* the ends read as on the obstacle */
+            fprintf(f, "%s[%.6g, %.6g]", k ? ", " : "", x, lg_obstacle_height_at(ob, inside, y));
         }
         fprintf(f, "]}");
     }

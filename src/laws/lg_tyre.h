@@ -37,6 +37,10 @@ double lg_tyre_vertical_stiffness_npm(const lgTyreDef *tyre);
 double lg_tyre_friction_curve(const lgTyreDef *tyre, double slip_ratio);
 double lg_tyre_friction_curve_slope(const lgTyreDef *tyre, double slip_ratio);
 
+/* Steady-state tyre forces. The simulator takes the normal force, slip and
+ * rolling moment from here; for the in-plane forces it integrates the
+ * transient laws below, which settle to these longitudinal and (at small
+ * slip angles) lateral forces (tests/test_tyre.c checks that). */
 lgTyreOutput lg_tyre_forces(const lgTyreDef *tyre, const lgTyreInput *in);
 
 /* Lateral force with first-order relaxation (von Schlippe / straight-tangent

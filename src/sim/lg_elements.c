@@ -307,9 +307,14 @@ void lg_elements_register(lgSim *sim)
         }
     }
     /* brakes run after the tyres have updated the wheel speeds they sense */
-    sim->brakes.base = (lgElement){&k_brakes_class, -1};
-    sim->brakes.reference.max_decel_mps2 = 0.8 * sim->def.environment.gravity_mps2;
-    sim->elements[sim->element_count++] = &sim->brakes.base;
+    bool braked = false;
+    for (int i = 0; i < sim->gear_count; i++)
+        braked |= sim->gears[i].def->brake.present;
+    if (braked) {
+        sim->brakes.base = (lgElement){&k_brakes_class, -1};
+        sim->brakes.reference.max_decel_mps2 = 0.8 * sim->def.environment.gravity_mps2;
+        sim->elements[sim->element_count++] = &sim->brakes.base;
+    }
     if (sim->def.arresting.present && sim->def.model.hook.present) {
         sim->hook.base = (lgElement){&k_hook_class, -1};
         sim->elements[sim->element_count++] = &sim->hook.base;
