@@ -768,13 +768,18 @@ put SINK_DIFF_OK "$(yesno 'abs(d - u) < 0.15 * u' d="$dsink" u="$up")"
 
 # ---- 12. shimmy: the time simulation against the numerical linearisation ------
 
-# lgsim shimmy on the scenario as shipped: each speed's fit and, in the same
-# table, the eigenvalues of the linearisation about that case's steady roll.
+# lgsim shimmy on the scenario at a converged step (0.125 ms) with a small
+# kick (linear), as tests/test_shimmy_study.c runs it: each speed's fit and,
+# in the same table, the eigenvalues of the linearisation about that case's
+# steady roll (five states: the swivel, the tyre's side force and the
+# strut's lateral bending).
 SHIMMY_SPEEDS="40,50,55,60,65,70"
+SHIMMY_FINE="--kick-deg 0.1 --set dt_s=0.000125"
 put SHIMMY_SPEEDS "$SHIMMY_SPEEDS"
+put SHIMMY_FINE "$SHIMMY_FINE"
 echo "gen_validation: shimmy" >&2
-"$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed "$SHIMMY_SPEEDS" --jobs 2 --out "$TMP/shimmy" >/dev/null ||
-    die "shimmy: $LGSIM shimmy scenarios/hl20_shimmy.cfg --speed $SHIMMY_SPEEDS failed"
+"$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed "$SHIMMY_SPEEDS" $SHIMMY_FINE --jobs 2 --out "$TMP/shimmy" >/dev/null ||
+    die "shimmy: $LGSIM shimmy scenarios/hl20_shimmy.cfg --speed $SHIMMY_SPEEDS $SHIMMY_FINE failed"
 # shimmy.csv's field by column name in data row R (1 = the first), of the
 # study in $SHIMMY_DIR
 SHIMMY_DIR="$TMP/shimmy"
@@ -786,11 +791,13 @@ sc() {
 }
 n_rows=$(awk 'END { print NR - 1 }' "$TMP/shimmy/shimmy.csv")
 [ "$n_rows" = 6 ] || die "shimmy.csv: expected 6 speeds, got $n_rows"
+[ "$(sc lin_states 1)" = 5 ] || die "shimmy.csv: the linearisation has no strut bending"
 fmax=0
 for r in $(seq 1 "$n_rows"); do
     v=$(sc speed_mps $r) fs=$(sc frequency_hz $r) zs=$(sc damping_ratio $r)
     fl=$(sc lin_frequency_hz $r) zl=$(sc lin_damping_ratio $r) nn=$(sc tyre_normal_n $r)
-    put "SHIMMY_ROW$r" "| $(ev '%.0f' x x="$v") | $(ev '%.2f' x x="$fs") | $(ev '%.2f' x x="$fl") | $(ev '%+.4f' x x="$zs") | $(ev '%+.4f' x x="$zl") | $(ev '%.1f' 'x / 1000' x="$nn") |"
+    fb=$(sc lin_bending_frequency_hz $r) zb=$(sc lin_bending_damping_ratio $r)
+    put "SHIMMY_ROW$r" "| $(ev '%.0f' x x="$v") | $(ev '%.2f' x x="$fs") | $(ev '%.2f' x x="$fl") | $(ev '%+.4f' x x="$zs") | $(ev '%+.4f' x x="$zl") | $(ev '%.1f' x x="$fb") | $(ev '%.3f' x x="$zb") | $(ev '%.1f' 'x / 1000' x="$nn") |"
     fmax=$(ev '%.6g' 'd > m ? d : m' d="$(ev '%.6g' '100 * abs(a - b) / a' a="$fs" b="$fl")" m="$fmax")
 done
 put SHIMMY_LIN_FMAX "$(ev '%.1f' x x="$fmax")"
@@ -808,8 +815,8 @@ put SHIMMY_VB_LIN "$(ev '%.1f' x x="$vb_lin")"
 put SHIMMY_VB_DIFF "$(ev '%.1f' 'abs(a - b)' a="$vb_sim" b="$vb_lin")"
 put SHIMMY_VB_OK "$(yesno 'abs(a - b) < 2' a="$vb_sim" b="$vb_lin")"
 
-# the time simulation's edge as the step shrinks (it converges at first order)
-for q in 2 4; do
+# the time simulation's edge as the step shrinks, with the scenario's own kick
+for q in 1 2 4; do
     dt=$(ev '%.6g' '0.0005 / q' q="$q")
     echo "gen_validation: shimmy at dt_s = $dt" >&2
     "$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed 50,55,60,65,70 --set dt_s="$dt" --jobs 2 \
@@ -881,6 +888,30 @@ echo "gen_validation: shimmy map figure" >&2
 "$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed 5:80:16 --jobs 2 --out "$TMP/shimmy_map" >/dev/null ||
     die "shimmy map failed"
 cp "$TMP/shimmy_map/shimmy.png" docs/figures/hl20_shimmy.png
+SHIMMY_DIR="$TMP/shimmy_map"
+n_map=$(awk 'END { print NR - 1 }' "$SHIMMY_DIR/shimmy.csv")
+[ "$n_map" = 16 ] || die "shimmy map: expected 16 speeds, got $n_map"
+vrow="| speed (m/s) |" frow="| f (Hz) |" zrow="| ζ |" arow="| amplitude at 3 s (deg) |" lrow="| ζ, linearisation |" hrow="|---|"
+for r in $(seq 1 "$n_map"); do
+    vrow="$vrow $(ev '%.0f' x x="$(sc speed_mps $r)") |" frow="$frow $(ev '%.2f' x x="$(sc frequency_hz $r)") |"
+    zrow="$zrow $(ev '%.3f' x x="$(sc damping_ratio $r)") |" arow="$arow $(ev '%.2g' x x="$(sc amplitude_deg $r)") |"
+    lrow="$lrow $(ev '%.3f' x x="$(sc lin_damping_ratio $r)") |" hrow="$hrow---|"
+done
+put SHIMMY_MAP_V "$vrow"
+put SHIMMY_MAP_H "$hrow"
+put SHIMMY_MAP_F "$frow"
+put SHIMMY_MAP_Z "$zrow"
+put SHIMMY_MAP_A "$arow"
+put SHIMMY_MAP_L "$lrow"
+# the unstable band: where the time simulation's damping ratio crosses 0 downward, then upward
+band_down=$(awk -F, '
+    NR == 1 { for (i = 1; i <= NF; i++) { if ($i == "damping_ratio") c = i; if ($i == "speed_mps") s = i }; next }
+    { if (NR > 2 && pz > 0 && $c <= 0) { printf "%.6g", pv + ($s - pv) * pz / (pz - $c); found = 1; exit }
+      pv = $s; pz = $c }
+    END { if (!found) print "null" }' "$SHIMMY_DIR/shimmy.csv")
+put SHIMMY_MAP_LO "$(ev '%.0f' x x="$band_down")"
+put SHIMMY_MAP_HI "$(ev '%.0f' x x="$(crossing damping_ratio)")"
+put SHIMMY_MAP_LIN_HI "$(ev '%.0f' x x="$(crossing lin_damping_ratio)")"
 
 # ---- write validation.md ------------------------------------------------------
 

@@ -276,23 +276,36 @@ typedef struct lgGearInfo {
 void lg_sim_gear_info(const lgSim *sim, int gear_index, lgGearInfo *out);
 
 /* The swivel's linearisation in a steady straight roll at speed_mps with
- * its tyre at normal_n and deflection_m (lgsim shimmy takes them from the
- * run): the state matrix of (swivel angle rad, its rate rad/s, the tyre's
- * side force N), central differences of the force laws the simulation
- * steps (the torque link through its free play, the shimmy damper, the
- * tyre's lateral relaxation and aligning moment: laws/lg_swivel_roll.h),
- * on a rigid mount (no strut bending, no airframe motion), and its
- * eigenvalues by LAPACK's dgeev. */
+ * its tyre at normal_n and deflection_m and its oleo at stroke_m (lgsim
+ * shimmy takes them from the run): central differences of the force laws
+ * the simulation steps (the torque link through its free play, the shimmy
+ * damper, the tyre's lateral relaxation and aligning moment, the strut's
+ * bending spring-damper: laws/lg_swivel_roll.h), the airframe held, and
+ * the eigenvalues by LAPACK's dgeev. States: the swivel angle (rad), its
+ * rate (rad/s) and the tyre's side force (N); and, when the strut bends
+ * laterally (a single-bar gear folding fore-aft with strut_bending), the
+ * strut's lateral bending angle at its root (rad, + moving the wheel
+ * right) and its rate, with the gear's masses, the root-to-contact lever
+ * and the wheel's spin momentum taken from the bodies at that stroke. */
+#define LG_SWIVEL_MODES_MAX_STATES 5
 typedef struct lgSwivelModes {
-    double a[9];                /* row major */
-    double re[3], im[3];        /* eigenvalues (1/s), by decreasing real part */
-    bool oscillatory;           /* a complex pair: the shimmy mode */
-    double frequency_hz, damping_ratio, growth_per_s; /* of the pair with the largest real part (NaN if none) */
+    int n_states;               /* 3 on a rigid mount, 5 with the strut's lateral bending */
+    double a[LG_SWIVEL_MODES_MAX_STATES * LG_SWIVEL_MODES_MAX_STATES]; /* n x n, row major */
+    double re[LG_SWIVEL_MODES_MAX_STATES], im[LG_SWIVEL_MODES_MAX_STATES]; /* eigenvalues (1/s), by decreasing real part */
+    bool oscillatory;           /* a complex pair led by the swivel angle: the shimmy mode */
+    double frequency_hz, damping_ratio, growth_per_s; /* of that pair (NaN if none) */
+    bool bending;               /* the five-state model */
+    double bending_frequency_hz, bending_damping_ratio; /* the pair led by the strut's bending (NaN if none) */
+    /* the bending's parameters as taken from the bodies (0 without it) */
+    double bending_inertia_kgm2;   /* the gear below the root about the bending axis */
+    double coupling_kgm2;          /* the swivelling masses' product of inertia with the bending */
+    double contact_lever_m;        /* the root to the contact point */
+    double spin_momentum_nms;      /* the wheel's spin angular momentum across the swivel and bending axes */
 } lgSwivelModes;
 /* 0; -1 when the gear has no swivel that moves (fixed, or steered rigidly by
  * its motor), the roll is not one (speed or load not > 0) or LAPACK fails. */
 int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, double normal_n, double deflection_m,
-                        lgSwivelModes *out);
+                        double stroke_m, lgSwivelModes *out);
 
 /* Airframe contact with the surface: the first point that struck and when
  * (NULL if none). */

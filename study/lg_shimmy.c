@@ -296,6 +296,7 @@ typedef struct lgShimmyRow {
     int status;     /* the case's exit status */
     bool fitted;
     double normal_n, deflection_m; /* the tyre's mean load and deflection after the release */
+    double stroke_m;               /* the oleo's mean stroke then */
     lgSwivelModes lin;             /* the linearisation about that roll */
     bool lin_ok;
 } lgShimmyRow;
@@ -307,7 +308,7 @@ static int write_csv(const lgShimmyArgs *a, const lgShimmyRow *rows, lgError *er
     lgStr b = {0};
     lg_str_addf(&b, "speed_mps,frequency_hz,damping_ratio,amplitude_deg,stable,growth_per_s,peaks,status,"
                     "lin_frequency_hz,lin_damping_ratio,lin_growth_per_s,lin_stable,tyre_normal_n,tyre_deflection_m,"
-                    "sustained\n");
+                    "sustained,lin_states,lin_bending_frequency_hz,lin_bending_damping_ratio,stroke_m\n");
     for (int k = 0; k < a->n_speeds; k++) {
         const lgShimmyRow *r = &rows[k];
         lg_str_addf(&b, "%.10g,", r->speed_mps);
@@ -341,7 +342,19 @@ static int write_csv(const lgShimmyArgs *a, const lgShimmyRow *rows, lgError *er
             lg_str_addf(&b, "%s,%.6g,%.6g,", r->lin.re[0] < 0.0 ? "true" : "false", r->normal_n, r->deflection_m);
         else
             lg_str_addf(&b, ",,,");
-        lg_str_addf(&b, "%s\n", r->status == 0 ? (r->fit.sustained ? "true" : "false") : "");
+        lg_str_addf(&b, "%s,", r->status == 0 ? (r->fit.sustained ? "true" : "false") : "");
+        /* the linearisation's size (3: a rigid mount; 5: with the strut's lateral bending) and its bending mode */
+        if (r->lin_ok)
+            lg_str_addf(&b, "%d,", r->lin.n_states);
+        else
+            lg_str_addf(&b, ",");
+        if (r->lin_ok && r->lin.bending && isfinite(r->lin.bending_frequency_hz))
+            lg_str_addf(&b, "%.6g,%.6g,", r->lin.bending_frequency_hz, r->lin.bending_damping_ratio);
+        else
+            lg_str_addf(&b, ",,");
+        if (r->status == 0)
+            lg_str_addf(&b, "%.6g", r->stroke_m);
+        lg_str_addf(&b, "\n");
     }
     char path[LG_STUDY_PATH_MAX + 32];
     snprintf(path, sizeof path, "%s/shimmy.csv", a->out_dir);
@@ -369,9 +382,10 @@ static int write_plot(const lgShimmyArgs *a, const lgShimmyRow *rows, lgError *e
     if (!x || !y || !flag || !lx || !ly)
         abort(); /* out of memory */
     int m = 0, nb = 0, nl = 0;
+    bool bending = false;
     for (int k = 0; k < n; k++)
         if (rows[k].lin_ok && rows[k].lin.oscillatory)
-            lx[nl] = rows[k].speed_mps, ly[nl++] = rows[k].lin.damping_ratio;
+            lx[nl] = rows[k].speed_mps, ly[nl++] = rows[k].lin.damping_ratio, bending = rows[k].lin.bending;
     const lgShimmyRow *prev = NULL;
     bool open = false;
     for (int k = 0; k < n; k++) {
@@ -400,7 +414,9 @@ static int write_plot(const lgShimmyArgs *a, const lgShimmyRow *rows, lgError *e
                  a->kick_deg);
         lgPlotSeries s[2] = {
             {.label = "damping ratio of the swivel motion (time simulation)", .x = x, .y = y, .flag = flag, .n = m},
-            {.label = "shimmy mode of the linearisation (rigid mount)", .x = lx, .y = ly, .flag = NULL, .n = nl}};
+            {.label = bending ? "shimmy mode of the linearisation (with the strut's lateral bending)"
+                              : "shimmy mode of the linearisation (rigid mount)",
+             .x = lx, .y = ly, .flag = NULL, .n = nl}};
         lgPlotXY plot = {.title = title, .xlabel = "taxi speed (m/s)", .ylabel = "damping ratio (-)", .series = s,
                          .n_series = nl > 0 ? 2 : 1, .flag_label = "unstable (the kick grows)", .vline_x = NAN,
                          .zoom_x0 = NAN, .zoom_x1 = NAN, .hline_y = 0.0, .hline_label = "neutral stability",
@@ -433,7 +449,7 @@ static void linearise(const lgShimmyArgs *a, lgShimmyRow *rows)
     for (int k = 0; k < a->n_speeds && gear >= 0; k++)
         if (rows[k].status == 0)
             rows[k].lin_ok = lg_sim_swivel_modes(sim, gear, rows[k].speed_mps, rows[k].normal_n, rows[k].deflection_m,
-                                                 &rows[k].lin) == 0;
+                                                 rows[k].stroke_m, &rows[k].lin) == 0;
     lg_sim_destroy(sim);
 }
 
@@ -482,17 +498,21 @@ static int fit_case(const lgShimmyArgs *a, const char *dir, lgShimmyRow *row, lg
     for (int r = 0; r < c->nrows; r++)
         if (t[r] >= t_tail)
             lo = fmin(lo, x[r]), hi = fmax(hi, x[r]);
-    /* the steady roll the linearisation is taken about: the tyre's mean load and deflection after the release */
+    /* the steady roll the linearisation is taken about: the tyre's mean load and deflection and the oleo's
+     * mean stroke after the release */
     snprintf(col, sizeof col, "%.100s.tyre_normal_n", a->gear);
     int jn = lg_csv_col(c, col);
     snprintf(col, sizeof col, "%.100s.tyre_deflection_m", a->gear);
-    int jd = lg_csv_col(c, col), nm = 0;
-    row->normal_n = row->deflection_m = 0.0;
-    for (int r = 0; r < c->nrows && jn >= 0 && jd >= 0; r++)
+    int jd = lg_csv_col(c, col);
+    snprintf(col, sizeof col, "%.100s.stroke_m", a->gear);
+    int js = lg_csv_col(c, col), nm = 0;
+    row->normal_n = row->deflection_m = row->stroke_m = 0.0;
+    for (int r = 0; r < c->nrows && jn >= 0 && jd >= 0 && js >= 0; r++)
         if (t[r] >= a->from_s)
-            row->normal_n += lg_csv_at(c, r, jn), row->deflection_m += lg_csv_at(c, r, jd), nm++;
+            row->normal_n += lg_csv_at(c, r, jn), row->deflection_m += lg_csv_at(c, r, jd),
+                row->stroke_m += lg_csv_at(c, r, js), nm++;
     if (nm > 0)
-        row->normal_n /= nm, row->deflection_m /= nm;
+        row->normal_n /= nm, row->deflection_m /= nm, row->stroke_m /= nm;
     lg_shimmy_detrend(t, x, c->nrows, window);
     row->fitted = lg_shimmy_fit(t, x, c->nrows, a->from_s, 1e-2 * kick, 4.0 * kick, &row->fit) == 0;
     row->fit.end_amplitude_deg = hi >= lo ? 0.5 * (hi - lo) : NAN;

@@ -108,14 +108,20 @@ static char *read_all(const char *path)
 }
 
 /* `lgsim shimmy scenarios/hl20_shimmy.cfg --speed SPEEDS` into dir (a mkdtemp template)/map: exit 0, its shimmy.csv. */
-static char *shimmy_map(char *dir, const char *speeds)
+static char *shimmy_map_with(char *dir, const char *speeds, const char *extra)
 {
     char args[1024], path[1100];
     assert_non_null(mkdtemp(dir));
-    snprintf(args, sizeof args, "scenarios/hl20_shimmy.cfg --speed %s --jobs 2 --out %s/map >/dev/null", speeds, dir);
+    snprintf(args, sizeof args, "scenarios/hl20_shimmy.cfg --speed %s --jobs 2 --out %s/map %s >/dev/null", speeds, dir,
+             extra);
     assert_int_equal(run(args), 0);
     snprintf(path, sizeof path, "%s/map/shimmy.csv", dir);
     return read_all(path);
+}
+
+static char *shimmy_map(char *dir, const char *speeds)
+{
+    return shimmy_map_with(dir, speeds, "");
 }
 
 static void test_command(void **state)
@@ -198,7 +204,7 @@ static void test_out_of_range(void **state)
     snprintf(path, sizeof path, "%s/map/shimmy.csv", dir);
     const char *csv = read_all(path);
     assert_non_null(csv);
-    assert_non_null(strstr(csv, "\n20,,,,,,0,out_of_range,,,,,,,\n30,,,,,,0,out_of_range,,,,,,,\n"));
+    assert_non_null(strstr(csv, "\n20,,,,,,0,out_of_range,,,,,,,,,,,\n30,,,,,,0,out_of_range,,,,,,,,,,,\n"));
     /* each case's run left only its partial series, no timeseries.csv or summary.json */
     snprintf(path, sizeof path, "%s/map/case_0000/timeseries.csv", dir);
     assert_int_equal(access(path, F_OK), -1);
@@ -240,26 +246,32 @@ static double csv_field(const char *csv, int row, const char *name)
 }
 
 /* The numerical linearisation (lg_sim_swivel_modes: central differences of
- * the laws the simulation steps, rigid mount) that `lgsim shimmy` reports
- * beside the time simulation, on scenarios/hl20_shimmy.cfg as shipped (its
- * nose strut's lateral bending in the simulation, not in the
- * linearisation): the two stability boundaries, each where its damping
- * ratio crosses 0 between the speeds, within 2 m/s of each other, and the
- * frequencies within 5% at every speed. */
+ * the laws the simulation steps, with the nose strut's lateral bending and
+ * the wheel's spin) that `lgsim shimmy` reports beside the time
+ * simulation, on scenarios/hl20_shimmy.cfg, the time simulation at a step
+ * of 0.125 ms (its damping ratio moves by 0.004 from 0.5 ms: the step's
+ * error, docs/validation.md section 12) with a 0.1 deg kick (linear): the
+ * two stability boundaries, each where its damping ratio crosses 0
+ * between the speeds, within 2 m/s of each other, and the frequencies
+ * within 5% at every speed. */
 static void test_linearisation_against_time_simulation(void **state)
 {
     (void)state;
     char dir[] = "/tmp/lgsim_shimmyj_XXXXXX", args[1024];
-    const char *csv = shimmy_map(dir, "50,55,60,65");
+    const char *csv = shimmy_map_with(dir, "50,55,60,65", "--kick-deg 0.1 --set dt_s=0.000125");
     assert_non_null(csv);
     double v_sim = NAN, v_lin = NAN, prev_v = NAN, prev_zs = NAN, prev_zl = NAN;
     for (int r = 0; r < 4; r++) {
         double v = csv_field(csv, r, "speed_mps"), zs = csv_field(csv, r, "damping_ratio");
         double zl = csv_field(csv, r, "lin_damping_ratio"), fs = csv_field(csv, r, "frequency_hz");
         double fl = csv_field(csv, r, "lin_frequency_hz"), n = csv_field(csv, r, "tyre_normal_n");
-        print_message("%4.0f m/s: time simulation %.4g Hz zeta %+.4f; linearisation %.4g Hz zeta %+.4f (N %.0f)\n", v,
-                      fs, zs, fl, zl, n);
+        double fb = csv_field(csv, r, "lin_bending_frequency_hz");
+        print_message("%4.0f m/s: time simulation %.4g Hz zeta %+.4f; linearisation %.4g Hz zeta %+.4f, the strut's "
+                      "mode %.4g Hz (N %.0f)\n",
+                      v, fs, zs, fl, zl, fb, n);
         assert_true(n > 1e4 && n < 2e4); /* the nose's share of the HL-20's weight */
+        ASSERT_NEAR(csv_field(csv, r, "lin_states"), 5.0, 0.0); /* the strut bends laterally */
+        assert_true(fb > 2.0 * fl); /* the strut's own mode, well above the swivel's */
         ASSERT_REL(fl, fs, 0.05);
         /* the lin_stable column says what the damping ratio's sign says */
         assert_true((zl > 0.0) == (csv_field(csv, r, "lin_growth_per_s") < 0.0));

@@ -5,7 +5,9 @@
  * of lg_shimmy_linear.h, entry by entry, and their eigenvalues; what the
  * free play and the orifice damper do to it (no link stiffness inside the
  * band, no orifice damping at rest); and the rates themselves against the
- * closed form at a state away from 0. No ODE. */
+ * closed form at a state away from 0; with the strut's lateral bending,
+ * the five-state matrix written out from the mass matrix and the
+ * generalised forces, and its limit on a stiff strut. No ODE. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -80,7 +82,7 @@ static void test_linear_laws_give_the_hand_derived_matrix(void **state)
         assert_matrix_near(a, b);
         /* and so the eigenvalues */
         lgShimmyMode mn[3], mh[3];
-        assert_int_equal(lg_shimmy_matrix_modes(a, mn), 0);
+        assert_int_equal(lg_shimmy_matrix_modes(3, a, mn), 0);
         assert_int_equal(lg_shimmy_linear_modes(&h, mh), 0);
         for (int i = 0; i < 3; i++) {
             double mag = hypot(mh[i].re, mh[i].im);
@@ -129,12 +131,87 @@ static void test_rates_closed_form(void **state)
     ASSERT_REL(dx[2], fdot, 1e-5);
 }
 
+/* The HL-20 nose's bending as lgsim takes it from the bodies (lg_sim_swivel_modes on hl20_shimmy at
+ * 60 m/s): J 555 kg m^2, S -7.9 kg m^2, L_c 1.78 m, H 487 N m s; the strut 1.45e7 N m/rad, 1e4 N m s/rad. */
+static lgSwivelBendingDef bending(void)
+{
+    return (lgSwivelBendingDef){.on = true, .stiffness_nmprad = 1.45e7, .damping_nmsprad = 1e4, .inertia_kgm2 = 555.0,
+                                .coupling_kgm2 = -7.9, .contact_lever_m = 1.78, .spin_momentum_nms = 487.0};
+}
+
+/* x = (psi, psi', F, phi, phi'): M q'' = Q with M = [[I, S], [S, J]],
+ *   Q_psi = -k psi - c psi' - (e + t) F - H phi',
+ *   Q_phi = -k_phi phi - c_phi phi' + L_c F + N L_c phi + H psi',
+ *   F' = (K / sigma) (V psi + e psi' - L_c phi') - (V / sigma) F. */
+static void test_bending_gives_the_written_out_matrix(void **state)
+{
+    (void)state;
+    lgSwivelRollDef r = roll(60.0);
+    r.bending = bending();
+    assert_int_equal(lg_swivel_roll_states(&r), 5);
+    double a[25];
+    lg_swivel_roll_jacobian(&r, a);
+    const lgSwivelBendingDef *b = &r.bending;
+    double i = r.inertia_kgm2, s = b->coupling_kgm2, j = b->inertia_kgm2, det = i * j - s * s;
+    double t = lg_tyre_pneumatic_trail_m(&tyre, r.deflection_m), kc = 8.0 * r.normal_n, sigma = r.relaxation_m;
+    double lc = b->contact_lever_m, h = b->spin_momentum_nms, v = r.speed_mps, e = r.trail_m;
+    double q_psi[5] = {-2e4, -90.0, -(e + t), 0.0, -h};
+    double q_phi[5] = {0.0, h, lc, -b->stiffness_nmprad + r.normal_n * lc, -b->damping_nmsprad};
+    double ref[25] = {0.0, 1.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < 5; k++) {
+        ref[5 + k] = (j * q_psi[k] - s * q_phi[k]) / det;
+        ref[20 + k] = (i * q_phi[k] - s * q_psi[k]) / det;
+    }
+    double f_row[5] = {v * kc / sigma, e * kc / sigma, -v / sigma, 0.0, -lc * kc / sigma};
+    for (int k = 0; k < 5; k++)
+        ref[10 + k] = f_row[k];
+    ref[15 + 4] = 1.0;
+    for (int row = 0; row < 5; row++) {
+        double scale = 0.0;
+        for (int k = 0; k < 5; k++)
+            scale = fmax(scale, fabs(ref[5 * row + k]));
+        for (int k = 0; k < 5; k++)
+            ASSERT_NEAR(a[5 * row + k], ref[5 * row + k], 1e-5 * scale);
+    }
+    print_message("60 m/s: A[1][*] = %.5g %.5g %.5g %.5g %.5g\n", a[5], a[6], a[7], a[8], a[9]);
+}
+
+/* On a strut ever stiffer, with no coupling, the mode the swivel leads tends to the rigid mount's; the
+ * spin's coupling moves it (the wheel's gyroscopic torque is not small on the HL-20's nose). */
+static void test_stiff_strut_is_the_rigid_mount(void **state)
+{
+    (void)state;
+    lgSwivelRollDef r = roll(60.0);
+    double a3[9], a5[25];
+    lg_swivel_roll_jacobian(&r, a3);
+    lgShimmyMode m3[3], m5[5], rigid, led;
+    assert_int_equal(lg_shimmy_matrix_modes(3, a3, m3), 0);
+    assert_int_equal(lg_shimmy_oscillatory_mode(3, m3, &rigid), 0);
+    r.bending = bending();
+    r.bending.stiffness_nmprad = 1e11, r.bending.coupling_kgm2 = 0.0, r.bending.spin_momentum_nms = 0.0;
+    lg_swivel_roll_jacobian(&r, a5);
+    assert_int_equal(lg_shimmy_matrix_modes(5, a5, m5), 0);
+    assert_int_equal(lg_shimmy_mode_led_by(5, m5, 0, 3, &led), 0);
+    ASSERT_NEAR(led.re, rigid.re, 1e-3 * fabs(rigid.im));
+    ASSERT_NEAR(led.im, rigid.im, 1e-3 * fabs(rigid.im));
+    assert_true(led.shape[3] < 1e-3 * led.shape[0]); /* the strut hardly moves in it */
+    r.bending = bending();
+    lg_swivel_roll_jacobian(&r, a5);
+    assert_int_equal(lg_shimmy_matrix_modes(5, a5, m5), 0);
+    assert_int_equal(lg_shimmy_mode_led_by(5, m5, 0, 3, &led), 0);
+    print_message("60 m/s: rigid mount zeta %+.5f at %.4f Hz; with the HL-20's strut %+.5f at %.4f Hz\n",
+                  rigid.damping_ratio, rigid.frequency_hz, led.damping_ratio, led.frequency_hz);
+    assert_true(fabs(led.damping_ratio - rigid.damping_ratio) > 1e-3);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_linear_laws_give_the_hand_derived_matrix),
         cmocka_unit_test(test_free_play_and_orifice),
         cmocka_unit_test(test_rates_closed_form),
+        cmocka_unit_test(test_bending_gives_the_written_out_matrix),
+        cmocka_unit_test(test_stiff_strut_is_the_rigid_mount),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

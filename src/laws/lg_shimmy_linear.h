@@ -31,18 +31,27 @@ typedef struct lgShimmyLinearDef {
     double speed_mps;          /* V > 0 */
 } lgShimmyLinearDef;
 
+#define LG_SHIMMY_MAX_STATES 5
+
 typedef struct lgShimmyMode {
     double re, im;             /* eigenvalue (1/s) */
     double frequency_hz;       /* |im| / 2 pi */
     double damping_ratio;      /* -re / |lambda| */
+    double shape[LG_SHIMMY_MAX_STATES]; /* |eigenvector|, each state's, the largest 1 */
 } lgShimmyMode;
 
-/* The eigenvalues of any 3 x 3 state matrix (row major), sorted by
- * decreasing real part (then + imaginary first); 0, or -1 when LAPACK fails. */
-int lg_shimmy_matrix_modes(const double a[9], lgShimmyMode modes[3]);
-/* Of sorted modes, the complex pair (im > 0) with the largest real part;
+/* The eigenvalues and the moduli of the right eigenvectors of an n x n
+ * state matrix (row major, n <= LG_SHIMMY_MAX_STATES), sorted by
+ * decreasing real part (then + imaginary first); 0, or -1 when LAPACK
+ * fails or n is out of range. */
+int lg_shimmy_matrix_modes(int n, const double *a, lgShimmyMode *modes);
+/* Of n sorted modes, the complex pair (im > 0) with the largest real part;
  * 0, or -1 when there is none. */
-int lg_shimmy_oscillatory_mode(const lgShimmyMode modes[3], lgShimmyMode *out);
+int lg_shimmy_oscillatory_mode(int n, const lgShimmyMode *modes, lgShimmyMode *out);
+/* Of n sorted modes, the complex pair (im > 0) in which state i moves most
+ * against state j (the largest shape[i] / shape[j]: which coordinate leads
+ * the mode); 0, or -1 when there is no complex pair. */
+int lg_shimmy_mode_led_by(int n, const lgShimmyMode *modes, int i, int j, lgShimmyMode *out);
 
 /* The state matrix (row major). */
 void lg_shimmy_linear_matrix(const lgShimmyLinearDef *d, double a[9]);

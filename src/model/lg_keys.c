@@ -896,7 +896,8 @@ static const lgKey lg_solver_keys[] = {
     NUM("erp", "-", OPT, 0.2, OPEN_CLOSED(0, 1), solver_erp, "ODE's global error-reduction parameter (drift correction per step)"),
     BOOL("wheel_gyroscopic_implicit", 1, solver_wheel_gyro_implicit,
          "true: ODE's implicit gyroscopic step for the wheels (stable, but it damps a spinning wheel's yawing by an "
-         "amount that grows with spin and step: docs/physics.md); false: explicit, as shimmy studies need"),
+         "amount that grows with spin and step: docs/physics.md); false: lgsim's own explicit gyroscopic torque (the "
+         "wheel_gyroscopic element: no numerical damping), as shimmy studies need"),
 };
 static const lgSchema lg_solver_schema = SCHEMA(lg_solver_keys, LG_CHECK_NONE);
 

@@ -345,7 +345,7 @@ static int build_gear(lgSim *sim, lgGear *gear, const lgPose *pose, lgError *err
 
     /* wheel spinning on the axle */
     gear->wheel = dBodyCreate(w);
-    if (!sim->def.solver_wheel_gyro_implicit) /* explicit: no numerical damping of a spinning wheel's yawing */
+    if (!sim->def.solver_wheel_gyro_implicit) /* explicit (the wheel_gyroscopic element): no numerical damping of its yawing */
         dBodySetGyroscopicMode(gear->wheel, 0);
     set_axisymmetric_mass(gear->wheel, g->wheel.mass_kg, g->wheel.spin_inertia_kgm2, 0.5 * g->wheel.spin_inertia_kgm2,
                           axle_dir);

@@ -59,6 +59,43 @@ static void bending_apply(lgElement *e, lgSim *sim)
     dJointAddUniversalTorques(gear->strut_hinge, 0.0, moment);
 }
 
+/* The wheel's gyroscopic torque -w x (I w), explicit, when ODE's own
+ * gyroscopic step is off for the wheels (solver.wheel_gyroscopic_implicit
+ * = false). Off, ODE drops the term altogether: a wheel turned about a
+ * diameter while it spins then reacts only I_d Omega of the precession's
+ * I_p Omega (its axle's constraint turns the spin; the term's I_p - I_d
+ * part is missing), half of it for a disc (tests/test_gyroscopic.c). The
+ * term is skew (it does no work), but taken at the step's start it lags
+ * the motion by half a step, which on a yawing wheel acts as a damping of
+ * order H omega h / 2 (0.02 of the HL-20 nose's shimmy damping ratio at
+ * 0.5 ms); so w is taken at the step's middle, extrapolated from the step
+ * before (w_n + (w_n - w_n-1) / 2), and the lag is second order. */
+void lg_gyroscopic_add(lgGyroscopicElement *ge, dBodyID body)
+{
+    lgVec3 w = lg_v3_ode(dBodyGetAngularVel(body));
+    lgVec3 mid = ge->has_last ? lg_v3_add(w, lg_v3_scale(lg_v3_sub(w, ge->last_w_radps), 0.5)) : w;
+    ge->last_w_radps = w, ge->has_last = true;
+    lgVec3 torque = lg_gyroscopic_torque(body, mid);
+    dBodyAddTorque(body, torque.x, torque.y, torque.z);
+}
+
+static void gyroscopic_apply(lgElement *e, lgSim *sim)
+{
+    lg_gyroscopic_add((lgGyroscopicElement *)e, sim->gears[e->gear_index].wheel);
+}
+
+lgVec3 lg_gyroscopic_torque(dBodyID body, lgVec3 w)
+{
+    dMass m;
+    dBodyGetMass(body, &m);
+    lgVec3 wb = lg_world_to_body_dir(body, w); /* I w in the body's axes, back to the world's */
+    double wa[3] = {wb.x, wb.y, wb.z}, hb[3];
+    for (int i = 0; i < 3; i++)
+        hb[i] = m.I[4 * i] * wa[0] + m.I[4 * i + 1] * wa[1] + m.I[4 * i + 2] * wa[2];
+    lgVec3 h = lg_body_to_world_dir(body, lg_v3(hb[0], hb[1], hb[2]));
+    return lg_v3_scale(lg_v3_cross(w, h), -1.0);
+}
+
 /* A single-bar gear's deployed stop at the strut hinge: a one-sided
  * rotational spring-damper, applied explicitly (stable at the scenarios'
  * steps: the step limit includes it), pushing the strut back toward its
@@ -622,6 +659,7 @@ static void hook_apply(lgElement *e, lgSim *sim)
  * whether the element acts while the mechanism settles before t = 0. */
 static const lgElementClass k_oleo_class = {.kind = "oleo", .apply = oleo_apply, .settles = true};
 static const lgElementClass k_bending_class = {.kind = "strut_bending", .apply = bending_apply, .settles = true};
+static const lgElementClass k_gyroscopic_class = {.kind = "wheel_gyroscopic", .apply = gyroscopic_apply};
 static const lgElementClass k_deployed_stop_class = {
     .kind = "deployed_stop", .apply = deployed_stop_apply, .settles = true};
 static const lgElementClass k_tyre_class = {.kind = "tyre", .apply = tyre_apply};
@@ -667,6 +705,10 @@ void lg_elements_register(lgSim *sim)
         if (sim->gears[i].strut_universal) {
             sim->bending_elements[i].base = (lgElement){&k_bending_class, i};
             sim->elements[sim->element_count++] = &sim->bending_elements[i].base;
+        }
+        if (!sim->def.solver_wheel_gyro_implicit) {
+            sim->gyroscopic_elements[i] = (lgGyroscopicElement){.base = {&k_gyroscopic_class, i}};
+            sim->elements[sim->element_count++] = &sim->gyroscopic_elements[i].base;
         }
         if (def->type == lg_gear_single_bar) {
             sim->stop_elements[i].base = (lgElement){&k_deployed_stop_class, i};

@@ -76,6 +76,14 @@ int lg_gear_bodies(const lgGear *g, dBodyID bodies[LG_GEAR_BODY_MAX], const char
     return n;
 }
 
+double lg_gear_stroke_m(const lgGear *gear)
+{
+    lgVec3 strut_w = lg_body_to_world_dir(gear->strut, gear->strut_dir_b);
+    lgVec3 strut_end = lg_body_point_world(gear->strut, lg_v3_scale(gear->strut_dir_b, 0.5 * gear->def->strut.length_m));
+    lgVec3 axle = lg_v3_ode(dBodyGetPosition(gear->wheel));
+    return gear->def->extension_length_m - lg_v3_dot(lg_v3_sub(axle, strut_end), strut_w);
+}
+
 double lg_gear_inertia_about_hinge_kgm2(const lgGear *g, double closer_m)
 {
     dVector3 a;

@@ -21,10 +21,8 @@ void lg_sensors_update(lgSim *sim)
         lgVec3 strut_b = lg_world_to_body_dir(sim->airframe, strut_w);
         now->strut_angle_deg =
             atan2(lg_v3_dot(strut_b, gear->fold_dir_b), lg_v3_dot(strut_b, gear->strut_dir_b)) * 180.0 / M_PI;
-        /* stroke from the geometry: axle travel into the strut */
-        lgVec3 strut_end = lg_body_point_world(gear->strut, lg_v3_scale(gear->strut_dir_b, 0.5 * def->strut.length_m));
+        now->stroke_m = lg_gear_stroke_m(gear);
         lgVec3 axle = lg_v3_ode(dBodyGetPosition(gear->wheel));
-        now->stroke_m = def->extension_length_m - lg_v3_dot(lg_v3_sub(axle, strut_end), strut_w);
         lgVec3 v_axle = lg_v3_ode(dBodyGetLinearVel(gear->wheel));
         lgVec3 v_end = lg_point_velocity(gear->strut, axle);
         now->stroke_rate_mps = -lg_v3_dot(lg_v3_sub(v_axle, v_end), strut_w);

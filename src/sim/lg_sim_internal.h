@@ -243,6 +243,11 @@ typedef struct lgSteeringElement {
     lgSteeringMode mode;              /* the swivel's set-up now: steered (driven) or castoring (damped, free) */
 } lgSteeringElement;
 typedef struct lgBendingElement { lgElement base; } lgBendingElement;
+typedef struct lgGyroscopicElement {
+    lgElement base;
+    lgVec3 last_w_radps;        /* the wheel's angular velocity at the step before (world) */
+    bool has_last;
+} lgGyroscopicElement;
 /* The swivel's torque link, free play and orifice damper (lg_swivel_sim.c). */
 typedef struct lgSwivelElement {
     lgElement base;
@@ -323,7 +328,7 @@ struct lgSim {
     int gear_count;
     lgGear gears[LG_MAX_GEARS];
     int element_count;
-    lgElement *elements[10 * LG_MAX_GEARS + 5];
+    lgElement *elements[12 * LG_MAX_GEARS + 5];
     lgCommandsElement commands;
     lgCommandChannels cmd;
     lgOleoElement oleo_elements[LG_MAX_GEARS];
@@ -336,6 +341,7 @@ struct lgSim {
     lgBendingElement bending_elements[LG_MAX_GEARS];
     lgSwivelElement swivel_elements[LG_MAX_GEARS];
     lgBendingElement stop_elements[LG_MAX_GEARS]; /* single-bar gears' deployed stops (no state) */
+    lgGyroscopicElement gyroscopic_elements[LG_MAX_GEARS]; /* the wheels' gyroscopic torque, explicit */
     lgHookElement hook;
     lgStaticReactionElement static_elements[LG_MAX_GEARS];
     lgElement unsprung_elements[LG_MAX_GEARS];
@@ -383,6 +389,15 @@ struct lgSim {
 #define LG_GEAR_BODY_MAX 6
 /* A gear's bodies and their part names ("strut", "extension", ...); returns
  * the count (lg_frames.c). */
+/* The gyroscopic torque -w x (I w) on a body turning at w (world axes,
+ * rad/s; N m): what ODE adds when the body's gyroscopic mode is on. */
+lgVec3 lg_gyroscopic_torque(dBodyID body, lgVec3 w);
+/* Add to the body the gyroscopic torque at the coming step's middle (w
+ * extrapolated from the step before, kept in ge): the wheel_gyroscopic
+ * element's step. */
+void lg_gyroscopic_add(lgGyroscopicElement *ge, dBodyID body);
+/* The oleo's stroke from the geometry: the axle's travel into the strut (m). */
+double lg_gear_stroke_m(const lgGear *gear);
 int lg_gear_bodies(const lgGear *gear, dBodyID bodies[LG_GEAR_BODY_MAX], const char *names[LG_GEAR_BODY_MAX]);
 /* The gear's inertia about its strut joint, every body as a point mass (a
  * lower bound), the unsprung ones closer_m nearer the joint than they are

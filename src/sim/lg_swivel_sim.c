@@ -126,17 +126,81 @@ void lg_swivel_register(lgSim *sim, int gear_index)
     sim->elements[sim->element_count++] = &se->base;
 }
 
+/* A world inertia tensor's quadratic form u^T R I R^T v (the body's mass about its centre). */
+static double inertia_form(dBodyID b, const dMass *m, lgVec3 u, lgVec3 v)
+{
+    lgVec3 ub = lg_world_to_body_dir(b, u), vb = lg_world_to_body_dir(b, v);
+    double ua[3] = {ub.x, ub.y, ub.z}, va[3] = {vb.x, vb.y, vb.z}, sum = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            sum += ua[i] * m->I[4 * i + j] * va[j];
+    return sum;
+}
+
+/* The strut's lateral bending as the swivel sees it (lg_swivel_roll.h), from the bodies with the oleo at
+ * stroke_m: the bodies below the oleo moved along the strut from where they are now. Only a single-bar
+ * gear whose bending (strut_bending) is lateral: one folding fore-aft; otherwise b->on stays false. */
+static void bending_seen_by_swivel(const lgSim *sim, const lgGear *g, double speed_mps, double deflection_m,
+                                   double stroke_m, lgSwivelBendingDef *b)
+{
+    const lgGearDef *def = g->def;
+    *b = (lgSwivelBendingDef){0};
+    if (!g->strut_universal || g->stay_lower || !(def->strut_bending_stiffness_nmprad > 0.0))
+        return;
+    /* body axes: d the strut (down), the bending axis u with u x d = the airframe's right, f forward */
+    lgVec3 d = lg_body_to_world_dir(sim->airframe, g->strut_dir_b);
+    lgVec3 right = lg_body_to_world_dir(sim->airframe, lg_v3(0, 1, 0));
+    lgVec3 fwd = lg_body_to_world_dir(sim->airframe, lg_v3(1, 0, 0));
+    lgVec3 u = lg_v3_unit(lg_v3_cross(d, right));
+    if (fabs(lg_v3_dot(lg_body_to_world_dir(sim->airframe, g->bend_axis_b), u)) < 0.99)
+        return; /* the strut bends fore-aft (a gear folding sideways): laterally it is rigid */
+    dVector3 root_raw, swivel_raw;
+    dJointGetUniversalAnchor(g->strut_hinge, root_raw);
+    dJointGetHingeAnchor(g->swivel, swivel_raw);
+    lgVec3 root = lg_v3_ode(root_raw);
+    lgVec3 shift = lg_v3_scale(d, -(stroke_m - lg_gear_stroke_m(g))); /* of the bodies below the oleo */
+    lgVec3 pivot = lg_v3_add(lg_v3_ode(swivel_raw), shift);
+    const dBodyID bodies[4] = {g->strut, g->extension, g->fork, g->wheel};
+    for (int k = 0; k < 4; k++) {
+        if (!bodies[k])
+            continue;
+        dMass m;
+        dBodyGetMass(bodies[k], &m);
+        lgVec3 r = lg_v3_ode(dBodyGetPosition(bodies[k]));
+        if (bodies[k] != g->strut)
+            r = lg_v3_add(r, shift);
+        /* the body's speed per unit bending rate and per unit swivel rate (the fork and wheel only) */
+        lgVec3 per_bend = lg_v3_cross(u, lg_v3_sub(r, root));
+        b->inertia_kgm2 += m.mass * lg_v3_dot(per_bend, per_bend) + inertia_form(bodies[k], &m, u, u);
+        if (bodies[k] == g->fork || bodies[k] == g->wheel) {
+            lgVec3 per_swivel = lg_v3_cross(d, lg_v3_sub(r, pivot));
+            b->coupling_kgm2 += m.mass * lg_v3_dot(per_swivel, per_bend) + inertia_form(bodies[k], &m, d, u);
+        }
+    }
+    double rolling_radius = def->tyre.radius_m - deflection_m;
+    lgVec3 axle = lg_v3_add(lg_v3_ode(dBodyGetPosition(g->wheel)), shift);
+    b->contact_lever_m = lg_v3_dot(lg_v3_sub(axle, root), d) + rolling_radius;
+    /* rolling forward the wheel spins about f x d at V / r */
+    lgVec3 spin = lg_v3_scale(lg_v3_unit(lg_v3_cross(fwd, d)), def->wheel.spin_inertia_kgm2 * speed_mps / rolling_radius);
+    b->spin_momentum_nms = lg_v3_dot(spin, lg_v3_cross(d, u));
+    b->stiffness_nmprad = def->strut_bending_stiffness_nmprad;
+    b->damping_nmsprad = def->strut_bending_damping_nmsprad;
+    b->on = true;
+}
+
 int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, double normal_n, double deflection_m,
-                        lgSwivelModes *out)
+                        double stroke_m, lgSwivelModes *out)
 {
     memset(out, 0, sizeof *out);
     out->frequency_hz = out->damping_ratio = out->growth_per_s = NAN;
+    out->bending_frequency_hz = out->bending_damping_ratio = NAN;
     if (gear_index < 0 || gear_index >= sim->gear_count || !(speed_mps > 0.0) || !(normal_n > 0.0))
         return -1;
-    const lgGearDef *g = sim->gears[gear_index].def;
+    const lgGear *gear = &sim->gears[gear_index];
+    const lgGearDef *g = gear->def;
     const lgSteeringDef *st = &g->steering;
     bool compliant = lg_swivel_compliant(st);
-    if (!sim->gears[gear_index].swivel || !(st->mode == lg_steer_castoring || compliant))
+    if (!gear->swivel || !(st->mode == lg_steer_castoring || compliant))
         return -1;
     lgTyreLimitsDef limits = lg_tyre_limits_from(&g->tyre);
     lgSwivelRollDef r = {
@@ -153,15 +217,36 @@ int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, doub
     /* the linear damper the swivel's motor applies implicitly (lg_build.c): the same law, -c theta' */
     if (st->damper_law == lg_swivel_damper_linear)
         r.swivel.damper_nmsprad = st->damping_nmsprad;
+    bending_seen_by_swivel(sim, gear, speed_mps, deflection_m, stroke_m, &r.bending);
+    int n = lg_swivel_roll_states(&r);
+    out->n_states = n;
+    out->bending = r.bending.on;
+    out->bending_inertia_kgm2 = r.bending.inertia_kgm2;
+    out->coupling_kgm2 = r.bending.coupling_kgm2;
+    out->contact_lever_m = r.bending.contact_lever_m;
+    out->spin_momentum_nms = r.bending.spin_momentum_nms;
     lg_swivel_roll_jacobian(&r, out->a);
-    lgShimmyMode m[3], pair;
-    if (lg_shimmy_matrix_modes(out->a, m) != 0)
+    lgShimmyMode m[LG_SWIVEL_ROLL_MAX_STATES], pair;
+    if (lg_shimmy_matrix_modes(n, out->a, m) != 0)
         return -1;
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < n; k++)
         out->re[k] = m[k].re, out->im[k] = m[k].im;
-    out->oscillatory = lg_shimmy_oscillatory_mode(m, &pair) == 0;
-    if (out->oscillatory)
+    /* the shimmy mode is the pair the swivel leads; with the bending, the pair the bending leads is the
+     * strut's; when there is one pair only, it is the one whose motion has more kinetic energy in it */
+    lgShimmyMode bend;
+    bool shimmy = r.bending.on ? lg_shimmy_mode_led_by(n, m, 0, 3, &pair) == 0
+                               : lg_shimmy_oscillatory_mode(n, m, &pair) == 0;
+    bool bent = r.bending.on && lg_shimmy_mode_led_by(n, m, 3, 0, &bend) == 0;
+    if (shimmy && bent && pair.re == bend.re && pair.im == bend.im) {
+        bool swivel_leads = r.inertia_kgm2 * pair.shape[0] * pair.shape[0] >=
+                            r.bending.inertia_kgm2 * pair.shape[3] * pair.shape[3];
+        shimmy = swivel_leads, bent = !swivel_leads;
+    }
+    out->oscillatory = shimmy;
+    if (shimmy)
         out->frequency_hz = pair.frequency_hz, out->damping_ratio = pair.damping_ratio, out->growth_per_s = pair.re;
+    if (bent)
+        out->bending_frequency_hz = bend.frequency_hz, out->bending_damping_ratio = bend.damping_ratio;
     return 0;
 }
 
