@@ -772,35 +772,28 @@ put SINK_DIFF_OK "$(yesno 'abs(d - u) < 0.15 * u' d="$dsink" u="$up")"
 # kick (linear), as tests/test_shimmy_study.c runs it: each speed's fit and,
 # in the same table, the eigenvalues of the linearisation about that case's
 # steady roll (five states: the swivel, the tyre's side force and the
-# strut's lateral bending).
-SHIMMY_SPEEDS="40,50,55,60,65,70"
+# strut's lateral bending), first with the airframe held on the
+# rolling-road rig (as the linearisation holds it), then free.
+SHIMMY_SPEEDS="50,55,60,65,70"
 SHIMMY_FINE="--kick-deg 0.1 --set dt_s=0.000125"
+SHIMMY_RIG="--release-s 1.5 --set rolling_road.from_s=1.5"
 put SHIMMY_SPEEDS "$SHIMMY_SPEEDS"
 put SHIMMY_FINE "$SHIMMY_FINE"
+put SHIMMY_RIG "$SHIMMY_RIG"
+echo "gen_validation: shimmy on the rolling road" >&2
+"$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed "$SHIMMY_SPEEDS" $SHIMMY_FINE $SHIMMY_RIG --set duration_s=4 --jobs 2 \
+    --out "$TMP/shimmy_rig" >/dev/null || die "shimmy on the rolling road failed"
 echo "gen_validation: shimmy" >&2
 "$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed "$SHIMMY_SPEEDS" $SHIMMY_FINE --jobs 2 --out "$TMP/shimmy" >/dev/null ||
     die "shimmy: $LGSIM shimmy scenarios/hl20_shimmy.cfg --speed $SHIMMY_SPEEDS $SHIMMY_FINE failed"
 # shimmy.csv's field by column name in data row R (1 = the first), of the
 # study in $SHIMMY_DIR
-SHIMMY_DIR="$TMP/shimmy"
 sc() {
     awk -F, -v col="$1" -v row="$2" '
         NR == 1 { for (i = 1; i <= NF; i++) if ($i == col) c = i; next }
         NR == row + 1 { if (c && $c != "") print $c; else print "null"; found = 1; exit }
         END { if (!c || !found) exit 1 }' "$SHIMMY_DIR/shimmy.csv" || die "$SHIMMY_DIR/shimmy.csv has no $1 in row $2"
 }
-n_rows=$(awk 'END { print NR - 1 }' "$TMP/shimmy/shimmy.csv")
-[ "$n_rows" = 6 ] || die "shimmy.csv: expected 6 speeds, got $n_rows"
-[ "$(sc lin_states 1)" = 5 ] || die "shimmy.csv: the linearisation has no strut bending"
-fmax=0
-for r in $(seq 1 "$n_rows"); do
-    v=$(sc speed_mps $r) fs=$(sc frequency_hz $r) zs=$(sc damping_ratio $r)
-    fl=$(sc lin_frequency_hz $r) zl=$(sc lin_damping_ratio $r) nn=$(sc tyre_normal_n $r)
-    fb=$(sc lin_bending_frequency_hz $r) zb=$(sc lin_bending_damping_ratio $r)
-    put "SHIMMY_ROW$r" "| $(ev '%.0f' x x="$v") | $(ev '%.2f' x x="$fs") | $(ev '%.2f' x x="$fl") | $(ev '%+.4f' x x="$zs") | $(ev '%+.4f' x x="$zl") | $(ev '%.1f' x x="$fb") | $(ev '%.3f' x x="$zb") | $(ev '%.1f' 'x / 1000' x="$nn") |"
-    fmax=$(ev '%.6g' 'd > m ? d : m' d="$(ev '%.6g' '100 * abs(a - b) / a' a="$fs" b="$fl")" m="$fmax")
-done
-put SHIMMY_LIN_FMAX "$(ev '%.1f' x x="$fmax")"
 # where each damping ratio crosses 0 upward, linearly between the speeds
 crossing() {
     awk -F, -v col="$1" '
@@ -809,11 +802,28 @@ crossing() {
           pv = $s; pz = $c }
         END { if (!found) print "null" }' "$SHIMMY_DIR/shimmy.csv"
 }
-vb_sim=$(crossing damping_ratio) vb_lin=$(crossing lin_damping_ratio)
-put SHIMMY_VB_SIM "$(ev '%.1f' x x="$vb_sim")"
-put SHIMMY_VB_LIN "$(ev '%.1f' x x="$vb_lin")"
-put SHIMMY_VB_DIFF "$(ev '%.1f' 'abs(a - b)' a="$vb_sim" b="$vb_lin")"
-put SHIMMY_VB_OK "$(yesno 'abs(a - b) < 2' a="$vb_sim" b="$vb_lin")"
+for case in rig free; do
+    if [ $case = rig ]; then SHIMMY_DIR="$TMP/shimmy_rig" tag=SHIMMY_RIGHELD; else SHIMMY_DIR="$TMP/shimmy" tag=SHIMMY; fi
+    n_rows=$(awk 'END { print NR - 1 }' "$SHIMMY_DIR/shimmy.csv")
+    [ "$n_rows" = 5 ] || die "shimmy.csv ($case): expected 5 speeds, got $n_rows"
+    [ "$(sc lin_states 1)" = 5 ] || die "shimmy.csv ($case): the linearisation has no strut bending"
+    fmax=0 dz=0
+    for r in $(seq 1 "$n_rows"); do
+        v=$(sc speed_mps $r) fs=$(sc frequency_hz $r) zs=$(sc damping_ratio $r)
+        fl=$(sc lin_frequency_hz $r) zl=$(sc lin_damping_ratio $r) nn=$(sc tyre_normal_n $r)
+        fb=$(sc lin_bending_frequency_hz $r) zb=$(sc lin_bending_damping_ratio $r) tr=$(sc lin_trail_m $r)
+        put "${tag}_ROW$r" "| $(ev '%.0f' x x="$v") | $(ev '%.2f' x x="$fs") | $(ev '%.2f' x x="$fl") | $(ev '%+.4f' x x="$zs") | $(ev '%+.4f' x x="$zl") | $(ev '%.1f' x x="$fb") | $(ev '%.3f' x x="$zb") | $(ev '%.1f' 'x / 1000' x="$nn") | $(ev '%.1f' 'x * 1000' x="$tr") |"
+        fmax=$(ev '%.6g' 'd > m ? d : m' d="$(ev '%.6g' '100 * abs(a - b) / a' a="$fs" b="$fl")" m="$fmax")
+        [ "$r" -gt 1 ] && dz=$(ev '%.6g' 'd > m ? d : m' d="$(ev '%.6g' 'abs(a - b)' a="$zs" b="$zl")" m="$dz")
+    done
+    put "${tag}_LIN_FMAX" "$(ev '%.1f' x x="$fmax")"
+    put "${tag}_DZ" "$(ev '%.4f' x x="$dz")"
+    vb_sim=$(crossing damping_ratio) vb_lin=$(crossing lin_damping_ratio)
+    put "${tag}_VB_SIM" "$(ev '%.1f' x x="$vb_sim")"
+    put "${tag}_VB_LIN" "$(ev '%.1f' x x="$vb_lin")"
+    put "${tag}_VB_DIFF" "$(ev '%.2f' 'abs(a - b)' a="$vb_sim" b="$vb_lin")"
+done
+put SHIMMY_PITCH "$(ev '%.1f' x x="$(SHIMMY_DIR="$TMP/shimmy"; sc pitch_deg 3)")"
 
 # the time simulation's edge as the step shrinks, with the scenario's own kick
 for q in 1 2 4; do
@@ -827,16 +837,17 @@ done
 put SHIMMY_DT2 "$(ev '%.3g' '0.5 / 2' )"
 put SHIMMY_DT4 "$(ev '%.3g' '0.5 / 4' )"
 
-# the rigid-mount comparison of tests/test_shimmy_study.c: the nose strut
-# laterally rigid, a 0.5 deg kick; the linearisation's columns are the
-# hand-derived model's (test_swivel_roll.c: the same matrix to 1e-5)
+# the rigid mount: the nose strut laterally rigid and the airframe held on
+# the rolling road, a 0.1 deg kick, 0.125 ms; the linearisation's columns are
+# then the rigid-mount model's (test_swivel_roll.c)
+SHIMMY_RIGID_ARGS="--speed 45,50,55,60,65,70 --kick-deg 0.1 --set model.gears.nose.strut_bending.stiffness_nmprad=1e9 --set dt_s=0.000125 $SHIMMY_RIG --set duration_s=3.5"
+put SHIMMY_RIGID_ARGS "$SHIMMY_RIGID_ARGS"
 echo "gen_validation: shimmy, rigid strut" >&2
-"$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed 10,20,30,45,60 --kick-deg 0.5 \
-    --set model.gears.nose.strut_bending.stiffness_nmprad=1e9 --jobs 2 --out "$TMP/shimmy_rigid" >/dev/null ||
+"$LGSIM" shimmy scenarios/hl20_shimmy.cfg $SHIMMY_RIGID_ARGS --jobs 2 --out "$TMP/shimmy_rigid" >/dev/null ||
     die "shimmy (rigid strut) failed"
 SHIMMY_DIR="$TMP/shimmy_rigid"
 dmin=1 dmax=-1 frig=0
-for r in 1 2 3 4 5; do
+for r in 1 2 3 4 5 6; do
     v=$(sc speed_mps $r) fs=$(sc frequency_hz $r) zs=$(sc damping_ratio $r)
     fl=$(sc lin_frequency_hz $r) zl=$(sc lin_damping_ratio $r) nn=$(sc tyre_normal_n $r)
     put "SHIMMY_RIGID_ROW$r" "| $(ev '%.0f' x x="$v") | $(ev '%.2f' x x="$fs") | $(ev '%.2f' x x="$fl") | $(ev '%+.3f' x x="$zs") | $(ev '%+.3f' x x="$zl") | $(ev '%.1f' 'x / 1000' x="$nn") |"
@@ -845,8 +856,8 @@ for r in 1 2 3 4 5; do
     frig=$(ev '%.6g' 'd > m ? d : m' d="$(ev '%.6g' '100 * abs(a - b) / a' a="$fs" b="$fl")" m="$frig")
 done
 put SHIMMY_RIGID_FMAX "$(ev '%.1f' x x="$frig")"
-put SHIMMY_RIGID_DMIN "$(ev '%.3f' x x="$dmin")"
-put SHIMMY_RIGID_DMAX "$(ev '%.3f' x x="$dmax")"
+put SHIMMY_RIGID_DMIN "$(ev '%.4f' x x="$dmin")"
+put SHIMMY_RIGID_DMAX "$(ev '%.4f' x x="$dmax")"
 
 # free play and limit cycles: a centring torque link of 2e4 N m/rad without
 # and with 1 deg of free play, 10 s runs (a limit cycle takes seconds to form)
@@ -912,6 +923,15 @@ band_down=$(awk -F, '
 put SHIMMY_MAP_LO "$(ev '%.0f' x x="$band_down")"
 put SHIMMY_MAP_HI "$(ev '%.0f' x x="$(crossing damping_ratio)")"
 put SHIMMY_MAP_LIN_HI "$(ev '%.0f' x x="$(crossing lin_damping_ratio)")"
+put SHIMMY_MAP_Z5 "$(ev '%+.3f' x x="$(sc damping_ratio 1)")"
+put SHIMMY_MAP_L5 "$(ev '%+.3f' x x="$(sc lin_damping_ratio 1)")"
+# the lowest speed with the airframe held on the rolling road (6 s: the slow swing)
+echo "gen_validation: shimmy at 5 m/s on the rolling road" >&2
+"$LGSIM" shimmy scenarios/hl20_shimmy.cfg --speed 5 --set dt_s=0.000125 $SHIMMY_RIG --set duration_s=6 --jobs 1 \
+    --out "$TMP/shimmy_rig5" >/dev/null || die "shimmy at 5 m/s on the rolling road failed"
+SHIMMY_DIR="$TMP/shimmy_rig5"
+put SHIMMY_RIG5_Z "$(ev '%+.3f' x x="$(sc damping_ratio 1)")"
+put SHIMMY_RIG5_L "$(ev '%+.3f' x x="$(sc lin_damping_ratio 1)")"
 
 # ---- write validation.md ------------------------------------------------------
 

@@ -275,18 +275,28 @@ typedef struct lgGearInfo {
 } lgGearInfo;
 void lg_sim_gear_info(const lgSim *sim, int gear_index, lgGearInfo *out);
 
-/* The swivel's linearisation in a steady straight roll at speed_mps with
- * its tyre at normal_n and deflection_m and its oleo at stroke_m (lgsim
- * shimmy takes them from the run): central differences of the force laws
- * the simulation steps (the torque link through its free play, the shimmy
- * damper, the tyre's lateral relaxation and aligning moment, the strut's
- * bending spring-damper: laws/lg_swivel_roll.h), the airframe held, and
- * the eigenvalues by LAPACK's dgeev. States: the swivel angle (rad), its
- * rate (rad/s) and the tyre's side force (N); and, when the strut bends
- * laterally (a single-bar gear folding fore-aft with strut_bending), the
- * strut's lateral bending angle at its root (rad, + moving the wheel
- * right) and its rate, with the gear's masses, the root-to-contact lever
- * and the wheel's spin momentum taken from the bodies at that stroke. */
+/* The swivel's linearisation in a steady straight roll (lgsim shimmy takes
+ * the roll from the run: its means after the release): central
+ * differences of the force laws the simulation steps (the torque link
+ * through its free play, the shimmy damper, the tyre's lateral relaxation
+ * and aligning moment, the strut's bending spring-damper:
+ * laws/lg_swivel_roll.h), the airframe held, and the eigenvalues by
+ * LAPACK's dgeev. States: the swivel angle (rad), its rate (rad/s) and the
+ * tyre's side force (N); and, when the strut bends laterally (a single-bar
+ * gear folding fore-aft with strut_bending), the strut's lateral bending
+ * angle at its root (rad, + moving the wheel right) and its rate, with the
+ * gear's masses, the root-to-contact lever and the wheel's spin momentum
+ * taken from the bodies at the roll's stroke. The trail is the contact
+ * point's distance behind the swivel axis, perpendicular to it: the
+ * model's trail plus (R - deflection) sin(tilt), the swivel axis tilted
+ * fore-aft by the airframe's pitch (bottom forward when nose up). */
+typedef struct lgSteadyRoll {
+    double speed_mps;           /* > 0 */
+    double normal_n;            /* the tyre's load, > 0 */
+    double deflection_m;        /* the tyre's radial deflection */
+    double stroke_m;            /* the oleo's stroke */
+    double pitch_deg;           /* the airframe's pitch relative to the surface, + nose up */
+} lgSteadyRoll;
 #define LG_SWIVEL_MODES_MAX_STATES 5
 typedef struct lgSwivelModes {
     int n_states;               /* 3 on a rigid mount, 5 with the strut's lateral bending */
@@ -301,11 +311,11 @@ typedef struct lgSwivelModes {
     double coupling_kgm2;          /* the swivelling masses' product of inertia with the bending */
     double contact_lever_m;        /* the root to the contact point */
     double spin_momentum_nms;      /* the wheel's spin angular momentum across the swivel and bending axes */
+    double trail_m;                /* the contact point behind the swivel axis, perpendicular to it */
 } lgSwivelModes;
 /* 0; -1 when the gear has no swivel that moves (fixed, or steered rigidly by
  * its motor), the roll is not one (speed or load not > 0) or LAPACK fails. */
-int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, double normal_n, double deflection_m,
-                        double stroke_m, lgSwivelModes *out);
+int lg_sim_swivel_modes(const lgSim *sim, int gear_index, const lgSteadyRoll *roll, lgSwivelModes *out);
 
 /* Airframe contact with the surface: the first point that struck and when
  * (NULL if none). */

@@ -297,6 +297,7 @@ typedef struct lgShimmyRow {
     bool fitted;
     double normal_n, deflection_m; /* the tyre's mean load and deflection after the release */
     double stroke_m;               /* the oleo's mean stroke then */
+    double pitch_deg;              /* the airframe's mean pitch relative to the surface then */
     lgSwivelModes lin;             /* the linearisation about that roll */
     bool lin_ok;
 } lgShimmyRow;
@@ -308,7 +309,7 @@ static int write_csv(const lgShimmyArgs *a, const lgShimmyRow *rows, lgError *er
     lgStr b = {0};
     lg_str_addf(&b, "speed_mps,frequency_hz,damping_ratio,amplitude_deg,stable,growth_per_s,peaks,status,"
                     "lin_frequency_hz,lin_damping_ratio,lin_growth_per_s,lin_stable,tyre_normal_n,tyre_deflection_m,"
-                    "sustained,lin_states,lin_bending_frequency_hz,lin_bending_damping_ratio,stroke_m\n");
+                    "sustained,lin_states,lin_bending_frequency_hz,lin_bending_damping_ratio,stroke_m,pitch_deg,lin_trail_m\n");
     for (int k = 0; k < a->n_speeds; k++) {
         const lgShimmyRow *r = &rows[k];
         lg_str_addf(&b, "%.10g,", r->speed_mps);
@@ -353,7 +354,11 @@ static int write_csv(const lgShimmyArgs *a, const lgShimmyRow *rows, lgError *er
         else
             lg_str_addf(&b, ",,");
         if (r->status == 0)
-            lg_str_addf(&b, "%.6g", r->stroke_m);
+            lg_str_addf(&b, "%.6g,%.6g,", r->stroke_m, r->pitch_deg);
+        else
+            lg_str_addf(&b, ",,");
+        if (r->lin_ok)
+            lg_str_addf(&b, "%.6g", r->lin.trail_m);
         lg_str_addf(&b, "\n");
     }
     char path[LG_STUDY_PATH_MAX + 32];
@@ -448,8 +453,11 @@ static void linearise(const lgShimmyArgs *a, lgShimmyRow *rows)
     }
     for (int k = 0; k < a->n_speeds && gear >= 0; k++)
         if (rows[k].status == 0)
-            rows[k].lin_ok = lg_sim_swivel_modes(sim, gear, rows[k].speed_mps, rows[k].normal_n, rows[k].deflection_m,
-                                                 rows[k].stroke_m, &rows[k].lin) == 0;
+            rows[k].lin_ok = lg_sim_swivel_modes(sim, gear,
+                                                 &(lgSteadyRoll){rows[k].speed_mps, rows[k].normal_n,
+                                                                 rows[k].deflection_m, rows[k].stroke_m,
+                                                                 rows[k].pitch_deg},
+                                                 &rows[k].lin) == 0;
     lg_sim_destroy(sim);
 }
 
@@ -498,21 +506,30 @@ static int fit_case(const lgShimmyArgs *a, const char *dir, lgShimmyRow *row, lg
     for (int r = 0; r < c->nrows; r++)
         if (t[r] >= t_tail)
             lo = fmin(lo, x[r]), hi = fmax(hi, x[r]);
-    /* the steady roll the linearisation is taken about: the tyre's mean load and deflection and the oleo's
-     * mean stroke after the release */
-    snprintf(col, sizeof col, "%.100s.tyre_normal_n", a->gear);
-    int jn = lg_csv_col(c, col);
-    snprintf(col, sizeof col, "%.100s.tyre_deflection_m", a->gear);
-    int jd = lg_csv_col(c, col);
-    snprintf(col, sizeof col, "%.100s.stroke_m", a->gear);
-    int js = lg_csv_col(c, col), nm = 0;
-    row->normal_n = row->deflection_m = row->stroke_m = 0.0;
-    for (int r = 0; r < c->nrows && jn >= 0 && jd >= 0 && js >= 0; r++)
-        if (t[r] >= a->from_s)
-            row->normal_n += lg_csv_at(c, r, jn), row->deflection_m += lg_csv_at(c, r, jd),
-                row->stroke_m += lg_csv_at(c, r, js), nm++;
-    if (nm > 0)
-        row->normal_n /= nm, row->deflection_m /= nm, row->stroke_m /= nm;
+    /* the steady roll the linearisation is taken about: the means after the release of the tyre's load and
+     * deflection, the oleo's stroke and the airframe's pitch relative to the surface */
+    const char *names[5] = {"tyre_normal_n", "tyre_deflection_m", "stroke_m", "airframe.pitch_deg", "deck.pitch_deg"};
+    int cols[5];
+    bool have = true;
+    for (int k = 0; k < 5; k++) {
+        if (k < 3)
+            snprintf(col, sizeof col, "%.100s.%s", a->gear, names[k]);
+        else
+            snprintf(col, sizeof col, "%s", names[k]);
+        cols[k] = lg_csv_col(c, col);
+        have = have && cols[k] >= 0;
+    }
+    double mean[5] = {0.0};
+    int nm = 0;
+    for (int r = 0; r < c->nrows && have; r++)
+        if (t[r] >= a->from_s) {
+            for (int k = 0; k < 5; k++)
+                mean[k] += lg_csv_at(c, r, cols[k]);
+            nm++;
+        }
+    for (int k = 0; k < 5 && nm > 0; k++)
+        mean[k] /= nm;
+    row->normal_n = mean[0], row->deflection_m = mean[1], row->stroke_m = mean[2], row->pitch_deg = mean[3] - mean[4];
     lg_shimmy_detrend(t, x, c->nrows, window);
     row->fitted = lg_shimmy_fit(t, x, c->nrows, a->from_s, 1e-2 * kick, 4.0 * kick, &row->fit) == 0;
     row->fit.end_amplitude_deg = hi >= lo ? 0.5 * (hi - lo) : NAN;

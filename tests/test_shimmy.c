@@ -34,6 +34,7 @@
 #include "lgsim.h"
 
 #include "lg_test.h"
+#include "lg_test_sim.h"
 
 #define SCENARIO "scenarios/hl20_shimmy.cfg"
 #define MAX_SAMPLES 20000
@@ -46,14 +47,7 @@ static int swivel_history_of(const char *scenario, const char *const *sets, int 
     if (!sim)
         print_error("%s\n", err.message);
     assert_non_null(sim);
-    int nose = -1;
-    for (int i = 0; i < lg_sim_gear_count(sim); i++) {
-        lgGearState g;
-        lg_sim_gear_state(sim, i, &g);
-        if (strcmp(g.name, "nose") == 0)
-            nose = i;
-    }
-    assert_true(nose >= 0);
+    int nose = lg_test_gear_index(sim, "nose");
     int n = 0;
     while (!lg_sim_finished(sim) && n < MAX_SAMPLES) {
         assert_int_equal(lg_sim_substep(sim, &err), 0);

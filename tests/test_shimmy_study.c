@@ -204,7 +204,7 @@ static void test_out_of_range(void **state)
     snprintf(path, sizeof path, "%s/map/shimmy.csv", dir);
     const char *csv = read_all(path);
     assert_non_null(csv);
-    assert_non_null(strstr(csv, "\n20,,,,,,0,out_of_range,,,,,,,,,,,\n30,,,,,,0,out_of_range,,,,,,,,,,,\n"));
+    assert_non_null(strstr(csv, "\n20,,,,,,0,out_of_range,,,,,,,,,,,,,\n30,,,,,,0,out_of_range,,,,,,,,,,,,,\n"));
     /* each case's run left only its partial series, no timeseries.csv or summary.json */
     snprintf(path, sizeof path, "%s/map/case_0000/timeseries.csv", dir);
     assert_int_equal(access(path, F_OK), -1);
@@ -245,58 +245,90 @@ static double csv_field(const char *csv, int row, const char *name)
     return end == p ? NAN : v;
 }
 
-/* The numerical linearisation (lg_sim_swivel_modes: central differences of
- * the laws the simulation steps, with the nose strut's lateral bending and
- * the wheel's spin) that `lgsim shimmy` reports beside the time
- * simulation, on scenarios/hl20_shimmy.cfg, the time simulation at a step
- * of 0.125 ms (its damping ratio moves by 0.004 from 0.5 ms: the step's
- * error, docs/validation.md section 12) with a 0.1 deg kick (linear): the
- * two stability boundaries, each where its damping ratio crosses 0
- * between the speeds, within 2 m/s of each other, and the frequencies
- * within 5% at every speed. */
-static void test_linearisation_against_time_simulation(void **state)
+/* shimmy.csv's upward crossings of 0 by the time simulation's and the linearisation's damping ratios,
+ * linearly between the speeds, over its first n rows; the frequencies within tol_f at every speed. */
+static void shimmy_edges(const char *csv, int n, double tol_f, double *v_sim, double *v_lin)
 {
-    (void)state;
-    char dir[] = "/tmp/lgsim_shimmyj_XXXXXX", args[1024];
-    const char *csv = shimmy_map_with(dir, "50,55,60,65", "--kick-deg 0.1 --set dt_s=0.000125");
-    assert_non_null(csv);
-    double v_sim = NAN, v_lin = NAN, prev_v = NAN, prev_zs = NAN, prev_zl = NAN;
-    for (int r = 0; r < 4; r++) {
+    double prev_v = NAN, prev_zs = NAN, prev_zl = NAN;
+    *v_sim = *v_lin = NAN;
+    for (int r = 0; r < n; r++) {
         double v = csv_field(csv, r, "speed_mps"), zs = csv_field(csv, r, "damping_ratio");
         double zl = csv_field(csv, r, "lin_damping_ratio"), fs = csv_field(csv, r, "frequency_hz");
-        double fl = csv_field(csv, r, "lin_frequency_hz"), n = csv_field(csv, r, "tyre_normal_n");
+        double fl = csv_field(csv, r, "lin_frequency_hz"), load = csv_field(csv, r, "tyre_normal_n");
         double fb = csv_field(csv, r, "lin_bending_frequency_hz");
         print_message("%4.0f m/s: time simulation %.4g Hz zeta %+.4f; linearisation %.4g Hz zeta %+.4f, the strut's "
-                      "mode %.4g Hz (N %.0f)\n",
-                      v, fs, zs, fl, zl, fb, n);
-        assert_true(n > 1e4 && n < 2e4); /* the nose's share of the HL-20's weight */
+                      "mode %.4g Hz (N %.0f, pitch %.2f deg, trail %.4f m)\n",
+                      v, fs, zs, fl, zl, fb, load, csv_field(csv, r, "pitch_deg"), csv_field(csv, r, "lin_trail_m"));
+        assert_true(load > 1e4 && load < 2e4); /* the nose's share of the HL-20's weight */
         ASSERT_NEAR(csv_field(csv, r, "lin_states"), 5.0, 0.0); /* the strut bends laterally */
         assert_true(fb > 2.0 * fl); /* the strut's own mode, well above the swivel's */
-        ASSERT_REL(fl, fs, 0.05);
+        ASSERT_REL(fl, fs, tol_f);
         /* the lin_stable column says what the damping ratio's sign says */
         assert_true((zl > 0.0) == (csv_field(csv, r, "lin_growth_per_s") < 0.0));
         if (r > 0 && prev_zs < 0.0 && zs >= 0.0)
-            v_sim = prev_v + (v - prev_v) * prev_zs / (prev_zs - zs);
+            *v_sim = prev_v + (v - prev_v) * prev_zs / (prev_zs - zs);
         if (r > 0 && prev_zl < 0.0 && zl >= 0.0)
-            v_lin = prev_v + (v - prev_v) * prev_zl / (prev_zl - zl);
+            *v_lin = prev_v + (v - prev_v) * prev_zl / (prev_zl - zl);
         prev_v = v, prev_zs = zs, prev_zl = zl;
     }
-    print_message("boundary: time simulation %.2f m/s, linearisation %.2f m/s\n", v_sim, v_lin);
-    assert_true(isfinite(v_sim) && isfinite(v_lin));
-    ASSERT_NEAR(v_lin, v_sim, 2.0);
-    snprintf(args, sizeof args, "rm -rf %s", dir);
+    print_message("boundary: time simulation %.2f m/s, linearisation %.2f m/s\n", *v_sim, *v_lin);
+    assert_true(isfinite(*v_sim) && isfinite(*v_lin));
+}
+
+/* The numerical linearisation (lg_sim_swivel_modes: central differences of
+ * the laws the simulation steps, with the nose strut's lateral bending, the
+ * wheel's spin and the trail the airframe's pitch gives, the airframe held)
+ * that `lgsim shimmy` reports beside the time simulation, on
+ * scenarios/hl20_shimmy.cfg, the time simulation at a step of 0.125 ms
+ * (docs/validation.md section 12: its error at 0.5 ms is a few m/s of the
+ * edge) with a 0.1 deg kick (linear).
+ *
+ * Where both apply, the airframe held as the linearisation holds it (the
+ * rolling-road rig from the release at 1.5 s, the airframe settled): the
+ * damping ratios within 0.002 from 55 m/s (at 50 m/s the swing reaches the
+ * tyre's saturation), the edges within 0.5 m/s, the frequencies within 2.5%.
+ * With the airframe free, its roll and yaw under the nose's side force move
+ * the time simulation's edge: the two within 3 m/s, and the free airframe's
+ * shimmy the more damped of the two (its motion takes energy out of the
+ * swivel's). */
+static void test_linearisation_against_time_simulation(void **state)
+{
+    (void)state;
+    char rig_dir[] = "/tmp/lgsim_shimmyr_XXXXXX", dir[] = "/tmp/lgsim_shimmyj_XXXXXX", args[1024];
+    const char *rig = shimmy_map_with(rig_dir, "50,55,60,65,70",
+                                      "--kick-deg 0.1 --set dt_s=0.000125 --release-s 1.5 --set rolling_road.from_s=1.5 "
+                                      "--set duration_s=4");
+    assert_non_null(rig);
+    double rig_sim, rig_lin;
+    shimmy_edges(rig, 5, 0.025, &rig_sim, &rig_lin);
+    ASSERT_NEAR(rig_lin, rig_sim, 0.5);
+    double rig_zeta[5];
+    for (int r = 0; r < 5; r++)
+        rig_zeta[r] = csv_field(rig, r, "damping_ratio");
+    for (int r = 1; r < 5; r++)
+        ASSERT_NEAR(rig_zeta[r], csv_field(rig, r, "lin_damping_ratio"), 0.002);
+    const char *csv = shimmy_map_with(dir, "50,55,60,65", "--kick-deg 0.1 --set dt_s=0.000125");
+    assert_non_null(csv);
+    double v_sim, v_lin;
+    shimmy_edges(csv, 4, 0.05, &v_sim, &v_lin);
+    ASSERT_NEAR(v_lin, v_sim, 3.0);
+    for (int r = 1; r < 4; r++) /* 55-65 m/s: the same speeds in both */
+        assert_true(csv_field(csv, r, "damping_ratio") > rig_zeta[r]); /* (read_all's buffer is reused) */
+    snprintf(args, sizeof args, "rm -rf %s %s", dir, rig_dir);
     assert_int_equal(system(args), 0);
 }
 
 /* The two methods where both apply: the time simulation of the castoring
- * nose (scenarios/hl20_shimmy.cfg with the nose strut made laterally
- * rigid, so that the mount is rigid as the linear model assumes) fitted
+ * nose (scenarios/hl20_shimmy.cfg with the nose strut made laterally rigid
+ * and the airframe held on the rolling-road rig once it has settled, so
+ * that the mount is rigid as the linear model assumes; 0.125 ms) fitted
  * like `lgsim shimmy` fits it, against the eigenvalues of the rigid-mount
- * model (lg_shimmy_linear.h) with the same parameters: the swivel's 2.88
- * kg m^2, the 60 N m s/rad damper, the 0.08 m trail, and the tyre's
- * cornering stiffness, relaxation length and pneumatic trail at the static
- * load and deflection the run settles to. */
-#define SIM_N 6000
+ * model (lg_shimmy_linear.h) with the same parameters: the swivel's 2.92
+ * kg m^2, the 60 N m s/rad damper, the trail at the ground (the axle's
+ * 0.08 m plus (R - delta) sin(pitch): the airframe sits nose up on its
+ * gear), and the tyre's cornering stiffness, relaxation length and
+ * pneumatic trail at the load and deflection the run settles to. */
+#define SIM_N 32000
 static double st[SIM_N], sx[SIM_N];
 
 static void test_linear_against_time_simulation(void **state)
@@ -307,10 +339,11 @@ static void test_linear_against_time_simulation(void **state)
     for (size_t k = 0; k < sizeof speeds / sizeof speeds[0]; k++) {
         char speed[64];
         snprintf(speed, sizeof speed, "initial.speed_mps=%g", speeds[k]);
-        const char *sets[] = {speed, "initial.swivel_deg=0.5", "initial.swivel_release_s=0.5", "duration_s=2.5",
-                              "model.gears.nose.strut_bending.stiffness_nmprad=1e9"};
+        const char *sets[] = {speed, "initial.swivel_deg=0.05", "initial.swivel_release_s=1.5", "duration_s=3.5",
+                              "model.gears.nose.strut_bending.stiffness_nmprad=1e9", "rolling_road.from_s=1.5",
+                              "dt_s=0.000125"};
         lgError err = {{0}};
-        lgSim *sim = lg_sim_create("scenarios/hl20_shimmy.cfg", sets, 5, &err);
+        lgSim *sim = lg_sim_create("scenarios/hl20_shimmy.cfg", sets, 7, &err);
         if (!sim)
             print_error("%s\n", err.message);
         assert_non_null(sim);
@@ -318,7 +351,7 @@ static void test_linear_against_time_simulation(void **state)
         assert_true(ch >= 0);
         double *values = calloc((size_t)lg_sim_channel_count(sim, LG_SERIES), sizeof *values);
         assert_non_null(values);
-        double n_load = 0.0, defl = 0.0;
+        double n_load = 0.0, defl = 0.0, pitch = 0.0;
         int n = 0, n_mean = 0;
         while (!lg_sim_finished(sim) && n < SIM_N) {
             assert_int_equal(lg_sim_substep(sim, &err), 0);
@@ -326,33 +359,33 @@ static void test_linear_against_time_simulation(void **state)
             lg_sim_gear_state(sim, nose, &g);
             assert_string_equal(g.name, "nose");
             st[n] = lg_sim_time_s(sim), sx[n++] = g.steer_angle_deg;
-            if (st[n - 1] >= 0.5) { /* the mean load and deflection after the release */
+            if (st[n - 1] >= 1.5) { /* the mean load, deflection and pitch after the release */
+                lgAirframeState af;
+                lg_sim_airframe_state(sim, &af);
                 lg_sim_channel_values(sim, LG_SERIES, values);
-                n_load += g.tyre_normal_n, defl += values[ch], n_mean++;
+                n_load += g.tyre_normal_n, defl += values[ch], pitch += af.pitch_deg, n_mean++;
             }
         }
-        n_load /= n_mean, defl /= n_mean;
+        n_load /= n_mean, defl /= n_mean, pitch /= n_mean;
         lg_sim_destroy(sim);
         free(values);
         lgShimmyFit fit;
-        assert_int_equal(lg_shimmy_fit(st, sx, n, 0.5, 5e-3, 2.0, &fit), 0); /* no drift to take out: no detrend */
+        assert_int_equal(lg_shimmy_fit(st, sx, n, 1.5, 5e-4, 1.5, &fit), 0); /* no drift to take out: no detrend */
         /* the tyre's laws (docs/physics.md) at that load: c_alpha 8/rad (the default), L = 0.55 d (1 - 0.55 delta/d),
          * the pneumatic trail a third of a = sqrt(2 R delta - delta^2) */
         double d = 0.76, r = 0.38, a = sqrt(2.0 * r * defl - defl * defl);
+        double trail = 0.08 + (r - defl) * sin(pitch * M_PI / 180.0);
         lgShimmyLinearDef lin = {.inertia_kgm2 = 1.0 + 20.0 * 0.04 * 0.04 + 60.0 * 0.08 * 0.08 + 0.5 * 3.0, .damping_nmsprad = 60.0,
-                                 .trail_m = 0.08, .pneumatic_trail_m = 0.3333 * a, .cornering_npr = 8.0 * n_load,
+                                 .trail_m = trail, .pneumatic_trail_m = 0.3333 * a, .cornering_npr = 8.0 * n_load,
                                  .relaxation_m = 0.55 * d * (1.0 - 0.55 * defl / d), .speed_mps = speeds[k]};
         lgShimmyMode m;
         assert_int_equal(lg_shimmy_linear_shimmy_mode(&lin, &m), 0);
-        print_message("%8.3g %10.4g %10.4g %10.4g %10.4g   N %.4g delta %.4g\n", speeds[k], fit.frequency_hz,
-                      m.frequency_hz, fit.damping_ratio, m.damping_ratio, n_load, defl);
-        /* the frequency within 4%; the damping ratio the linear model's or a little more (the time
-         * simulation has what the model leaves out: the airframe's motion, the load's variation), and the
-         * same sign where the model is clear of neutral */
-        ASSERT_REL(fit.frequency_hz, m.frequency_hz, 0.04);
-        assert_true(fit.damping_ratio - m.damping_ratio > -0.01 && fit.damping_ratio - m.damping_ratio < 0.05);
-        if (fabs(m.damping_ratio) > 0.01)
-            assert_true((fit.damping_ratio > 0.0) == (m.damping_ratio > 0.0));
+        print_message("%8.3g %10.4g %10.4g %10.4g %10.4g   N %.4g delta %.4g pitch %.3g deg trail %.4g m\n", speeds[k],
+                      fit.frequency_hz, m.frequency_hz, fit.damping_ratio, m.damping_ratio, n_load, defl, pitch, trail);
+        assert_true(pitch > 1.0 && pitch < 3.0); /* the HL-20 sits nose up on its gear */
+        /* the frequency within 2%, the damping ratio within 0.003 */
+        ASSERT_REL(fit.frequency_hz, m.frequency_hz, 0.02);
+        ASSERT_NEAR(fit.damping_ratio, m.damping_ratio, 0.003);
     }
 }
 

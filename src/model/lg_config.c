@@ -419,6 +419,13 @@ static int lg_check_drop_test(lgCtx *c, config_setting_t *grp, const char *path,
     return 0;
 }
 
+static int lg_check_rolling_road(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
+{
+    (void)c, (void)grp, (void)path;
+    ((lgRollingRoadDef *)obj)->enabled = true; /* the group's presence turns the rig on */
+    return 0;
+}
+
 /* Presence of the group turns the part on (brake, hook, arresting gear). */
 static int lg_check_brake(lgCtx *c, config_setting_t *grp, const char *path, void *obj)
 {
@@ -768,6 +775,7 @@ static const lgCheckFn k_checks[LG_CHECK_COUNT] = {
     [LG_CHECK_BRAKING] = lg_check_braking,
     [LG_CHECK_DECK] = lg_check_deck,
     [LG_CHECK_DROP_TEST] = lg_check_drop_test,
+    [LG_CHECK_ROLLING_ROAD] = lg_check_rolling_road,
     [LG_CHECK_HOOK] = lg_check_hook,
     [LG_CHECK_SHAPE] = lg_check_shape,
     [LG_CHECK_LIFT] = lg_check_lift,
@@ -1881,6 +1889,19 @@ static int lg_load_scenario(const char *scenario_path, const char *scenario_text
     }
     if (!rc && out->static_loads.enabled)
         rc = lg_check_static_gears(&c, &scn, scenario_path, model_path, out);
+    if (!rc && out->rolling_road.enabled) {
+        bool deck_moves = out->deck.history_path[0] != '\0';
+        for (int k = 0; k < lg_deck_axes; k++)
+            deck_moves = deck_moves || out->deck.sinusoid_count[k] > 0;
+        const char *other = out->drop_test.enabled ? "drop_test (the carriage is the rig)"
+                            : out->static_loads.enabled ? "static_loads (a static case holds the airframe already)"
+                            : deck_moves ? "deck motion (the rig's road is level and at rest but for its run)"
+                                         : NULL;
+        if (other) {
+            c.file = scenario_path;
+            rc = lg_fail(&c, config_lookup(&scn, "rolling_road"), "rolling_road cannot be combined with %s", other);
+        }
+    }
     if (!rc && out->model.airframe.aero_present && config_lookup(&scn, "environment.lift.zero_lift_alpha_deg")) {
         c.file = scenario_path;
         rc = lg_fail(&c, config_lookup(&scn, "environment.lift.zero_lift_alpha_deg"),

@@ -835,6 +835,15 @@ static const lgKey lg_drop_test_keys[] = {
 #undef T
 static const lgSchema lg_drop_test_schema = SCHEMA(lg_drop_test_keys, LG_CHECK_DROP_TEST);
 
+#define T lgRollingRoadDef
+static const lgKey lg_rolling_road_keys[] = {
+    NUM("from_s", "s", REQ, 0, GE(0), from_s,
+        "from this time the airframe is held at its pose (its velocity then taken out of every body) and the "
+        "surface runs backward along its heading at its ground speed then"),
+};
+#undef T
+static const lgSchema lg_rolling_road_schema = SCHEMA(lg_rolling_road_keys, LG_CHECK_ROLLING_ROAD);
+
 #define T lgStaticReactionDef
 static const lgKey lg_static_reaction_keys[] = {
     STR_RULE("gear", gear, "a gear of the model; each gear at most once", "the gear whose tyre takes the reaction"),
@@ -924,6 +933,9 @@ static const lgKey lg_scenario_keys[] = {
     GROUP("environment", REQ, lg_environment_schema, environment, NULL, "gravity, air, wind, surface, lift, gust"),
     GROUP("drop_test", OPT, lg_drop_test_schema, drop_test, "no drop test",
           "drop-test rig: one gear on a carriage constrained to vertical motion"),
+    GROUP("rolling_road", OPT, lg_rolling_road_schema, rolling_road, "the airframe free",
+          "a rolling-road rig: the airframe held from from_s, the surface running under the wheels along its heading "
+          "at its ground speed then (a shimmy test rig); not with drop_test, static_loads or deck motion"),
     GROUP("static_loads", OPT, lg_static_loads_schema, static_loads, "a dynamic run",
           "a quasi-static load case: the airframe held fixed, prescribed ground reactions at the tyres' contact "
           "points (the tyres do not touch the surface), the gear settles to the static solution; not with drop_test"),

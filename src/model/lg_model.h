@@ -494,6 +494,15 @@ typedef struct lgCommandDef {
 
 
 /* A carriage constrained to vertical motion (drop test rig). */
+/* A rolling-road rig (a drum test of the gear on its airframe): from
+ * from_s on, the airframe is held at its pose and the surface runs backward
+ * under the wheels along the airframe's heading at its ground speed at that
+ * time, so the gears roll on with their mounting held (a shimmy test rig). */
+typedef struct lgRollingRoadDef {
+    bool enabled;
+    double from_s;
+} lgRollingRoadDef;
+
 typedef struct lgDropTestDef {
     bool enabled;
     char gear[LG_NAME_MAX];          /* the gear that is dropped; the others are removed */
@@ -538,6 +547,7 @@ typedef struct lgScenarioDef {
     lgInitialDef initial;
     lgEnvironmentDef environment;
     lgDropTestDef drop_test;
+    lgRollingRoadDef rolling_road;
     lgStaticLoadsDef static_loads;
     lgDeckDef deck;
     int obstacle_count;

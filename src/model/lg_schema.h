@@ -61,6 +61,7 @@ typedef enum lgCheckId {
     LG_CHECK_BRAKING,
     LG_CHECK_DECK,
     LG_CHECK_DROP_TEST,
+    LG_CHECK_ROLLING_ROAD,
     LG_CHECK_HOOK,
     LG_CHECK_SHAPE,
     LG_CHECK_LIFT,

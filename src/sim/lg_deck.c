@@ -7,6 +7,12 @@ void lg_deck_update(lgSim *sim, double t_s)
 {
     lgDeckPose *pose = &sim->deck_pose;
     lg_deck_pose(&sim->def.deck, sim->deck_history.count > 0 ? &sim->deck_history : NULL, t_s, pose);
+    if (sim->rig.on) { /* the rolling road's run since the rig engaged */
+        double run_s = t_s - sim->rig.from_s;
+        const double dv[3] = {sim->rig.road_velocity_mps.x, sim->rig.road_velocity_mps.y, sim->rig.road_velocity_mps.z};
+        for (int k = 0; k < 3; k++)
+            pose->origin_m[k] += dv[k] * run_s, pose->velocity_mps[k] += dv[k];
+    }
     dMatrix3 m;
     for (int i = 0; i < 3; i++) {
         for (int j = 0; j < 3; j++)

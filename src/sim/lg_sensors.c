@@ -52,11 +52,16 @@ static void update_max(double *peak, double *peak_s, double value, double t_s)
     }
 }
 
+/* The airframe's velocity relative to the surface under it (world). */
+static lgVec3 ground_velocity(const lgSim *sim)
+{
+    return lg_v3_sub(lg_airframe_origin_velocity(sim), lg_point_velocity(sim->deck, lg_airframe_origin_world(sim)));
+}
+
 /* Ground distance, braking start and the first moment at rest. */
 static void update_rollout(lgSim *sim)
 {
-    lgVec3 v = lg_v3_sub(lg_airframe_origin_velocity(sim), lg_point_velocity(sim->deck, lg_airframe_origin_world(sim)));
-    lgVec3 v_deck = lg_world_to_body_dir(sim->deck, v);
+    lgVec3 v_deck = lg_world_to_body_dir(sim->deck, ground_velocity(sim));
     double ground_speed = hypot(v_deck.x, v_deck.y);
     sim->distance_m += ground_speed * sim->def.dt_s;
     bool on_ground = false, braking = false;
@@ -283,7 +288,7 @@ int lg_check_valid_range(lgSim *sim, lgError *err)
                                 "modelled), m",
                                 now->jack_extension_m);
         }
-        if (fabs(now->wheel_speed_radps) * def->tyre.radius_m > 2.0 * speed + 50.0) {
+        if (fabs(now->wheel_speed_radps) * def->tyre.radius_m > 2.0 * lg_v3_len(ground_velocity(sim)) + 50.0) {
             snprintf(name, sizeof name, "gears.%s.wheel", def->name);
             return out_of_range(sim, err, name, "wheel spin runaway, rad/s", now->wheel_speed_radps);
         }

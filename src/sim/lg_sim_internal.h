@@ -348,6 +348,12 @@ struct lgSim {
     /* the deck's motion and what stands on it */
     lgDeckHistory deck_history;
     lgDeckPose deck_pose;
+    struct {                   /* the rolling-road rig (rolling_road), once engaged */
+        bool on;
+        lgVec3 road_velocity_mps; /* the surface's, world: the airframe's ground velocity when held, reversed */
+        double from_s;
+        dJointID hold;         /* the airframe to the world */
+    } rig;
     int obstacle_count;
     lgObstacle obstacles[LG_MAX_OBSTACLES];
     /* rollout figures */
@@ -396,6 +402,9 @@ lgVec3 lg_gyroscopic_torque(dBodyID body, lgVec3 w);
  * extrapolated from the step before, kept in ge): the wheel_gyroscopic
  * element's step. */
 void lg_gyroscopic_add(lgGyroscopicElement *ge, dBodyID body);
+/* The rolling-road rig: at rolling_road.from_s, hold the airframe and start
+ * the road (lg_rig.c); the deck stage adds the road's run. */
+void lg_rig_update(lgSim *sim);
 /* The oleo's stroke from the geometry: the axle's travel into the strut (m). */
 double lg_gear_stroke_m(const lgGear *gear);
 int lg_gear_bodies(const lgGear *gear, dBodyID bodies[LG_GEAR_BODY_MAX], const char *names[LG_GEAR_BODY_MAX]);

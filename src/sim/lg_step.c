@@ -30,6 +30,7 @@ static void stage_forces(lgSim *sim)
 
 void lg_step_prepare(lgSim *sim)
 {
+    lg_rig_update(sim);
     lg_deck_update(sim, sim->t_s);
     lg_sensors_update(sim);
     stage_forces(sim);

@@ -188,9 +188,16 @@ static void bending_seen_by_swivel(const lgSim *sim, const lgGear *g, double spe
     b->on = true;
 }
 
-int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, double normal_n, double deflection_m,
-                        double stroke_m, lgSwivelModes *out)
+/* The swivel axis's fore-aft tilt from the surface normal (rad, + bottom forward): the strut's own in body
+ * axes plus the airframe's pitch. */
+static double swivel_tilt_rad(const lgGear *g, double pitch_deg)
 {
+    return atan2(g->strut_dir_b.x, g->strut_dir_b.z) + pitch_deg * DEG;
+}
+
+int lg_sim_swivel_modes(const lgSim *sim, int gear_index, const lgSteadyRoll *roll, lgSwivelModes *out)
+{
+    double speed_mps = roll->speed_mps, normal_n = roll->normal_n, deflection_m = roll->deflection_m;
     memset(out, 0, sizeof *out);
     out->frequency_hz = out->damping_ratio = out->growth_per_s = NAN;
     out->bending_frequency_hz = out->bending_damping_ratio = NAN;
@@ -207,7 +214,9 @@ int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, doub
         .swivel = swivel_def(st),
         .tyre = &g->tyre,
         .inertia_kgm2 = lg_swivel_inertia_kgm2(g),
-        .trail_m = st->trail_m,
+        /* the side force's arm about the tilted axis and the contact point's speed across it per unit
+         * swivel rate: the axle's trail plus the rolling radius times the tilt */
+        .trail_m = st->trail_m + (g->tyre.radius_m - deflection_m) * sin(swivel_tilt_rad(gear, roll->pitch_deg)),
         .normal_n = normal_n,
         .deflection_m = deflection_m,
         .relaxation_m = lg_tyre_relaxation_length_m(&limits, &g->tyre, deflection_m),
@@ -217,7 +226,8 @@ int lg_sim_swivel_modes(const lgSim *sim, int gear_index, double speed_mps, doub
     /* the linear damper the swivel's motor applies implicitly (lg_build.c): the same law, -c theta' */
     if (st->damper_law == lg_swivel_damper_linear)
         r.swivel.damper_nmsprad = st->damping_nmsprad;
-    bending_seen_by_swivel(sim, gear, speed_mps, deflection_m, stroke_m, &r.bending);
+    bending_seen_by_swivel(sim, gear, speed_mps, deflection_m, roll->stroke_m, &r.bending);
+    out->trail_m = r.trail_m;
     int n = lg_swivel_roll_states(&r);
     out->n_states = n;
     out->bending = r.bending.on;
