@@ -888,6 +888,15 @@ run walk_steel scenarios/hl20_gear_walk.cfg \
     --set model.gears.left_main.strut_bending.stiffness_nmprad=1.45e7 --set model.gears.left_main.strut_bending.damping_nmsprad=1e4 \
     --set model.gears.right_main.strut_bending.stiffness_nmprad=1.45e7 --set model.gears.right_main.strut_bending.damping_nmsprad=1e4
 run walk_tuned scenarios/hl20_gear_walk_tuned.cfg
+# the figure: the left main's axle fore-aft position, brake pressure and axle drag of the three runs
+# (the folders' names are the legend's)
+mkdir -p "$TMP/walk_fig"
+ln -s "$TMP/walk" "$TMP/walk_fig/soft_leg"
+ln -s "$TMP/walk_steel" "$TMP/walk_fig/steel_leg"
+ln -s "$TMP/walk_tuned" "$TMP/walk_fig/tuned_gain"
+"$LGSIM" plot "$TMP/walk_fig/soft_leg" "$TMP/walk_fig/steel_leg" "$TMP/walk_fig/tuned_gain" \
+    --channels left_main.axle_fore_m,left_main.brake_pressure_pa,left_main.axle_drag_n \
+    --out docs/figures/hl20_gear_walk.png >/dev/null || die "gear-walk figure failed"
 for w in walk walk_steel walk_tuned; do
     k=gears.left_main.gear_walk
     c=$(sj $w $k.coupled)

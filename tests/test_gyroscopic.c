@@ -20,13 +20,15 @@
 
 #include "lg_test.h"
 
-enum { k_none, k_element, k_ode_implicit };
+enum { k_none, k_element, k_step_start, k_ode_implicit };
 
 static const double k_spin_inertia_kgm2 = 3.0, k_diametral_kgm2 = 1.5;
 static const double k_spin_radps = 160.0, k_swivel_radps = 1.0;
 
-/* The torque across the swivel's axis after 0.05 s of the turn at step h (N m, along z x axle). */
-static double across_torque_nm(int gyro, double h)
+/* The torque across the swivel's axis after 0.05 s of the turn at step h (N m, along z x axle), and the
+ * swivel motor's torque about its axis (yaw_nm: what the turn costs; 0 for a wheel turned at a steady
+ * rate, whose angular momentum only turns). k_step_start: the term at the step's start's w. */
+static double across_torque_nm(int gyro, double h, double *yaw_nm)
 {
     lg_ode_acquire();
     dWorldID w = dWorldCreate();
@@ -56,12 +58,18 @@ static double across_torque_nm(int gyro, double h)
     for (int i = 0, n = (int)lround(0.05 / h); i < n; i++) {
         if (gyro == k_element)
             lg_gyroscopic_add(&ge, wheel);
+        if (gyro == k_step_start) {
+            lgVec3 t = lg_gyroscopic_torque(wheel, lg_v3_ode(dBodyGetAngularVel(wheel)));
+            dBodyAddTorque(wheel, t.x, t.y, t.z);
+        }
         dWorldStep(w, h);
     }
     const dReal *r = dBodyGetRotation(wheel);
     lgVec3 axis = lg_v3(r[1], r[5], r[9]); /* the wheel's y axis: the axle */
     lgVec3 across = lg_v3_cross(lg_v3(0, 0, 1), axis);
     double t = lg_v3_dot(lg_v3(fb.t1[0], fb.t1[1], fb.t1[2]), across);
+    if (yaw_nm)
+        *yaw_nm = fb.t1[2];
     dWorldDestroy(w);
     lg_ode_release();
     return t;
@@ -71,14 +79,26 @@ static void test_precession_torque(void **state)
 {
     (void)state;
     double full = k_spin_inertia_kgm2 * k_spin_radps * k_swivel_radps; /* 480 N m */
-    double none = fabs(across_torque_nm(k_none, 5e-4));
-    double element = fabs(across_torque_nm(k_element, 5e-4));
-    double implicit = fabs(across_torque_nm(k_ode_implicit, 1e-5));
-    print_message("I_p Omega p = %.1f N m: ODE without the term %.1f, with the element %.1f, ODE implicit %.1f\n",
-                  full, none, element, implicit);
+    double yaw_element, yaw_start, yaw_implicit;
+    double none = fabs(across_torque_nm(k_none, 5e-4, NULL));
+    double element = fabs(across_torque_nm(k_element, 5e-4, &yaw_element));
+    double start = fabs(across_torque_nm(k_step_start, 5e-4, &yaw_start));
+    double implicit = fabs(across_torque_nm(k_ode_implicit, 1e-5, &yaw_implicit));
+    print_message("I_p Omega p = %.1f N m: ODE without the term %.1f, with the element %.1f, the term at the step's "
+                  "start %.1f, ODE implicit %.1f\n",
+                  full, none, element, start, implicit);
     ASSERT_REL(none, k_diametral_kgm2 * k_spin_radps * k_swivel_radps, 1e-3); /* what the element is for */
     ASSERT_REL(element, full, 2e-3);
     ASSERT_REL(implicit, full, 2e-3);
+    /* the turn at a steady rate costs no torque about the swivel; the term taken at the step's start lags
+     * half a step and asks (I_p - I_d) Omega^2 p h / 2 of the motor (a damping of the yaw); at the middle
+     * the lag is second order */
+    double lag = (k_spin_inertia_kgm2 - k_diametral_kgm2) * k_spin_radps * k_spin_radps * k_swivel_radps * 5e-4 / 2.0;
+    print_message("the swivel motor's torque: %.3g N m with the element, %.3g N m with the term at the step's start "
+                  "((I_p - I_d) Omega^2 p h / 2 = %.3g N m)\n",
+                  yaw_element, yaw_start, lag);
+    ASSERT_REL(fabs(yaw_start), lag, 0.02);
+    assert_true(fabs(yaw_element) < 0.01 * lag);
 }
 
 /* The term does no work: a wheel spinning free about a tilted axis, stepped with the element alone,

@@ -8,7 +8,10 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <cmocka.h>
 
@@ -61,6 +64,53 @@ static void test_road_runs_under_the_held_airframe(void **state)
     ASSERT_NEAR(after.stroke_m, before.stroke_m, 0.003);
 }
 
+/* Engaged while the airframe rolls and yaws (the scenario's 2 deg kick, released at once, shimmies the
+ * nose and rocks the airframe), the rig takes the airframe's rotation out of the gears too: no joint
+ * changes its rate, so no gear takes an impulse. Over the 20 ms after the engagement each gear's bearing
+ * force stays within 5% of its range over the 0.2 s before (taking out only the airframe's velocity
+ * gave the left main's 53.6 kN against at most 10.6 kN before). */
+static void test_engagement_is_smooth(void **state)
+{
+    (void)state;
+    const char *sets[] = {"initial.speed_mps=30", "rolling_road.from_s=1.5", "duration_s=1.52"};
+    lgError err = {{0}};
+    lgSim *sim = lg_sim_create("scenarios/hl20_shimmy.cfg", sets, 3, &err);
+    if (!sim)
+        fail_msg("%s", err.message);
+    int n = lg_sim_gear_count(sim);
+    double lo[8], hi[8], after[8], roll_rate = 0.0;
+    for (int i = 0; i < n; i++)
+        lo[i] = INFINITY, hi[i] = -INFINITY, after[i] = 0.0;
+    while (!lg_sim_finished(sim)) {
+        double t = lg_sim_time_s(sim);
+        if (t >= 1.49 && t < 1.5) {
+            lgAirframeState af;
+            lg_sim_airframe_state(sim, &af);
+            roll_rate = fmax(roll_rate, fabs(af.rates_dps[0]));
+        }
+        assert_int_equal(lg_sim_substep(sim, &err), LG_OK);
+        t = lg_sim_time_s(sim);
+        for (int i = 0; i < n; i++) {
+            lgGearState g;
+            lg_sim_gear_state(sim, i, &g);
+            if (t >= 1.3 && t < 1.5)
+                lo[i] = fmin(lo[i], g.bearing_force_n), hi[i] = fmax(hi[i], g.bearing_force_n);
+            else if (t >= 1.5)
+                after[i] = fmax(after[i], g.bearing_force_n);
+        }
+    }
+    for (int i = 0; i < n; i++) {
+        lgGearState g;
+        lg_sim_gear_state(sim, i, &g);
+        print_message("%s: bearing force %.0f-%.0f N before the hold, at most %.0f N in the 20 ms after "
+                      "(the airframe rolling at %.2f deg/s)\n",
+                      g.name, lo[i], hi[i], after[i], roll_rate);
+        assert_true(after[i] <= 1.05 * hi[i]);
+    }
+    lg_sim_destroy(sim);
+    assert_true(roll_rate > 0.5); /* the airframe did rotate when the rig took hold */
+}
+
 static void expect_refused(const char *scenario, const char *const *sets, int n, const char *why)
 {
     lgError err = {{0}};
@@ -80,12 +130,30 @@ static void test_refused_with_a_drop_test_or_a_moving_deck(void **state)
     expect_refused("scenarios/hl20_shimmy.cfg", drop, 3, "drop_test");
     const char *deck[] = {"rolling_road.from_s=1"};
     expect_refused("scenarios/carrier_deck_ss5.cfg", deck, 1, "deck motion");
+    /* a static case (its own file: the model by absolute path) */
+    char cwd[1024], path[] = "/tmp/lgsim_rig_static_XXXXXX";
+    assert_non_null(getcwd(cwd, sizeof cwd));
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "w");
+    assert_non_null(f);
+    fprintf(f,
+            "name = \"static_case\";\nmodel = \"%s/models/hl20.cfg\";\nduration_s = 1.0;\ndt_s = 0.001;\n"
+            "initial = { gear_height_m = 1.0; speed_mps = 0.0; sink_rate_mps = 0.0; };\n"
+            "environment = { surface = { friction = 0.8; }; };\n"
+            "static_loads = { load_factor_g = [0.0, 0.0, 0.0]; reactions = ( { gear = \"nose\"; vertical_n = 1e4; } ); };\n",
+            cwd);
+    fclose(f);
+    const char *fixture[] = {"rolling_road.from_s=0.5"};
+    expect_refused(path, fixture, 1, "static_loads");
+    remove(path);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_road_runs_under_the_held_airframe),
+        cmocka_unit_test(test_engagement_is_smooth),
         cmocka_unit_test(test_refused_with_a_drop_test_or_a_moving_deck),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -101,6 +101,7 @@ static double s_by(const lgSampleCtx *c, int i) { return NOW(c, i)->bearing_body
 static double s_bz(const lgSampleCtx *c, int i) { return NOW(c, i)->bearing_body_n[2]; }
 static double s_axle_drag(const lgSampleCtx *c, int i) { return NOW(c, i)->axle_drag_n; }
 static double s_axle_side(const lgSampleCtx *c, int i) { return NOW(c, i)->axle_side_n; }
+static double s_axle_fore(const lgSampleCtx *c, int i) { return NOW(c, i)->axle_fore_m; }
 static double s_torque_link(const lgSampleCtx *c, int i) { return NOW(c, i)->torque_link_nm; }
 static double s_stay(const lgSampleCtx *c, int i) { return NOW(c, i)->stay_force_n; }
 static double s_fz(const lgSampleCtx *c, int i) { return NOW(c, i)->tyre_normal_n; }
@@ -220,6 +221,10 @@ static const lgChannelDef k_series[] = {
     {scope_gear, "axle_side_n", "N",
      "the wheel's load on its axle across its heading, parallel to the surface, + to the wheel's right; last step",
      s_axle_side, NULL},
+    {scope_gear, "axle_fore_m", "m",
+     "the axle's position along the airframe's x axis from its origin (+ forward): the leg's fore-aft bending moves "
+     "it (gear walk)",
+     s_axle_fore, NULL},
     {scope_gear, "torque_link_nm", "N m",
      "torsion about the strut axis that the torque link carries (the oleo's slider), on the sliding part, + about the "
      "slider axis; last step",

@@ -66,10 +66,11 @@ static void bending_apply(lgElement *e, lgSim *sim)
  * I_p Omega (its axle's constraint turns the spin; the term's I_p - I_d
  * part is missing), half of it for a disc (tests/test_gyroscopic.c). The
  * term is skew (it does no work), but taken at the step's start it lags
- * the motion by half a step, which on a yawing wheel acts as a damping of
- * order H omega h / 2 (0.02 of the HL-20 nose's shimmy damping ratio at
- * 0.5 ms); so w is taken at the step's middle, extrapolated from the step
- * before (w_n + (w_n - w_n-1) / 2), and the lag is second order. */
+ * the motion by half a step, which on a yawing wheel asks (I_p - I_d)
+ * Omega^2 p h / 2 of a swivel turning at p, a damping of its yaw
+ * (tests/test_gyroscopic.c); so w is taken at the step's middle,
+ * extrapolated from the step before (w_n + (w_n - w_n-1) / 2), and the lag
+ * is second order. */
 void lg_gyroscopic_add(lgGyroscopicElement *ge, dBodyID body)
 {
     lgVec3 w = lg_v3_ode(dBodyGetAngularVel(body));

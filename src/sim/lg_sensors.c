@@ -23,6 +23,7 @@ void lg_sensors_update(lgSim *sim)
             atan2(lg_v3_dot(strut_b, gear->fold_dir_b), lg_v3_dot(strut_b, gear->strut_dir_b)) * 180.0 / M_PI;
         now->stroke_m = lg_gear_stroke_m(gear);
         lgVec3 axle = lg_v3_ode(dBodyGetPosition(gear->wheel));
+        now->axle_fore_m = lg_world_to_body_dir(sim->airframe, lg_v3_sub(axle, lg_airframe_origin_world(sim))).x;
         lgVec3 v_axle = lg_v3_ode(dBodyGetLinearVel(gear->wheel));
         lgVec3 v_end = lg_point_velocity(gear->strut, axle);
         now->stroke_rate_mps = -lg_v3_dot(lg_v3_sub(v_axle, v_end), strut_w);
@@ -218,8 +219,7 @@ void lg_results_update(lgSim *sim)
                 lg_osc_meter_update(&gear->walk_meter, now->axle_drag_n, dt);
                 /* the leg's fore-aft motion: the axle's body-x position relative to the airframe (its running
                  * mean, the static deflection, taken out by the meter) */
-                lgVec3 axle_rel = lg_v3_sub(lg_v3_ode(dBodyGetPosition(gear->wheel)), lg_airframe_origin_world(sim));
-                lg_osc_meter_update(&gear->leg_meter, lg_world_to_body_dir(sim->airframe, axle_rel).x, dt);
+                lg_osc_meter_update(&gear->leg_meter, now->axle_fore_m, dt);
                 lg_osc_meter_update(&gear->antiskid_meter, sim->brakes.wheel[i].pressure_pa, dt);
                 gear->braked_time_s += dt;
                 double target = sim->def.braking.target_slip;

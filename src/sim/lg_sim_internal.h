@@ -63,6 +63,7 @@ typedef struct lgGearSensors {
     double axle_drag_n;        /* the wheel's load on its axle along the wheel's heading in the surface
                                 * plane, previous step: - aft (drag), + forward */
     double axle_side_n;        /* that load across the heading in the surface plane, + to the wheel's right */
+    double axle_fore_m;        /* the axle's body-x position from the airframe's origin: the leg's fore-aft bending moves it */
     double tyre_normal_n, tyre_longitudinal_n, tyre_lateral_n;
     double tyre_deflection_m;
     double slip_ratio, slip_angle_deg;
