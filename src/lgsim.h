@@ -289,7 +289,8 @@ void lg_sim_gear_info(const lgSim *sim, int gear_index, lgGearInfo *out);
  * taken from the bodies at the roll's stroke. The trail is the contact
  * point's distance behind the swivel axis, perpendicular to it: the
  * model's trail plus (R - deflection) sin(tilt), the swivel axis tilted
- * fore-aft by the airframe's pitch (bottom forward when nose up). */
+ * fore-aft by the airframe's pitch (bottom forward when nose up) and by
+ * the strut's own axis in the airframe (its seat on its deployed stop). */
 typedef struct lgSteadyRoll {
     double speed_mps;           /* > 0 */
     double normal_n;            /* the tyre's load, > 0 */

@@ -203,6 +203,16 @@ static void assert_in_equilibrium(const char *dir, const char *case_name, double
     lg_csv_free(c);
 }
 
+/* DIR/envelope.json of a loads run, parsed (the test fails without it); cJSON_Delete it. */
+static cJSON *load_envelope(const char *dir)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/envelope.json", dir);
+    cJSON *env = lg_json_load(path, NULL);
+    assert_non_null(env);
+    return env;
+}
+
 /* 25.485 on the HL-20 with the paper's holding 100 kN actuators (with the
  * shipped 10 kN the gear loaded inward folds: the shipped run reports it). */
 static void test_side_load_ratios_and_equilibrium(void **state)
@@ -323,10 +333,7 @@ static void test_pivoting_twist_in_the_torque_link(void **state)
                            "--set model.gears.left_main.allowables.torque_link_nm=5000",
                            dir),
                      0);
-    char path[300];
-    snprintf(path, sizeof path, "%s/envelope.json", dir);
-    cJSON *env = lg_json_load(path, NULL);
-    assert_non_null(env);
+    cJSON *env = load_envelope(dir);
     const cJSON *t = lg_json_path(env, "gears.left_main.torque_link_nm");
     assert_non_null(t);
     double limit = fabs(lg_json_number(t, "limit", NAN));
@@ -534,10 +541,7 @@ static void test_sudden_braking_nose_reaction(void **state)
     assert_true(nose->vertical > steady);
     assert_true(lm->drag < -0.7 * 0.8 * lm->vertical); /* the braked drag is in the limit values */
     /* a peak the nose's bottom stop set is marked so in envelope.json (and report.md) */
-    char path[300];
-    snprintf(path, sizeof path, "%s/envelope.json", fighter_dir);
-    cJSON *env = lg_json_load(path, NULL);
-    assert_non_null(env);
+    cJSON *env = load_envelope(fighter_dir);
     const cJSON *vmax = lg_json_path(env, "gears.nose.vertical_n.max");
     assert_non_null(vmax);
     if (strcmp(lg_json_string(vmax, "case", ""), "25.493_sudden_braking") == 0)
@@ -702,10 +706,7 @@ static void test_envelope_is_the_largest_of_the_cases(void **state)
     for (int m = 0; m < 2; m++) {
         const char *dir = m ? fighter_dir : hl20_dir;
         int n = read_rows(dir, rows, 400);
-        char path[512];
-        snprintf(path, sizeof path, "%s/envelope.json", dir);
-        cJSON *env = lg_json_load(path, NULL);
-        assert_non_null(env);
+        cJSON *env = load_envelope(dir);
         const cJSON *gears = lg_json_path(env, "gears");
         const cJSON *g;
         int checked = 0;
@@ -795,9 +796,7 @@ static void test_margins_of_safety(void **state)
                            dir),
                      0);
     char path[512];
-    snprintf(path, sizeof path, "%s/envelope.json", dir);
-    cJSON *env = lg_json_load(path, NULL);
-    assert_non_null(env);
+    cJSON *env = load_envelope(dir);
     const cJSON *nose = lg_json_path(env, "gears.nose.bearing_n");
     double limit = lg_json_number(nose, "limit", NAN);
     assert_true(limit > 1e4);

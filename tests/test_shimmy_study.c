@@ -24,6 +24,7 @@
 #include "study/lg_study.h"
 
 #include "lg_test.h"
+#include "lg_test_sim.h"
 
 #define N 1501 /* 3 s at 2 ms */
 
@@ -325,7 +326,8 @@ static void test_linearisation_against_time_simulation(void **state)
  * like `lgsim shimmy` fits it, against the eigenvalues of the rigid-mount
  * model (lg_shimmy_linear.h) with the same parameters: the swivel's 2.92
  * kg m^2, the 60 N m s/rad damper, the trail at the ground (the axle's
- * 0.08 m plus (R - delta) sin(pitch): the airframe sits nose up on its
+ * 0.08 m plus (R - delta) sin(pitch + the strut's seat angle on its deployed
+ * stop): the airframe sits nose up on its
  * gear), and the tyre's cornering stiffness, relaxation length and
  * pneumatic trail at the load and deflection the run settles to. */
 #define SIM_N 32000
@@ -351,7 +353,7 @@ static void test_linear_against_time_simulation(void **state)
         assert_true(ch >= 0);
         double *values = calloc((size_t)lg_sim_channel_count(sim, LG_SERIES), sizeof *values);
         assert_non_null(values);
-        double n_load = 0.0, defl = 0.0, pitch = 0.0;
+        double n_load = 0.0, defl = 0.0, pitch = 0.0, seat = 0.0;
         int n = 0, n_mean = 0;
         while (!lg_sim_finished(sim) && n < SIM_N) {
             assert_int_equal(lg_sim_substep(sim, &err), 0);
@@ -363,10 +365,11 @@ static void test_linear_against_time_simulation(void **state)
                 lgAirframeState af;
                 lg_sim_airframe_state(sim, &af);
                 lg_sim_channel_values(sim, LG_SERIES, values);
-                n_load += g.tyre_normal_n, defl += values[ch], pitch += af.pitch_deg, n_mean++;
+                n_load += g.tyre_normal_n, defl += values[ch], pitch += af.pitch_deg, seat += g.strut_angle_deg;
+                n_mean++;
             }
         }
-        n_load /= n_mean, defl /= n_mean, pitch /= n_mean;
+        n_load /= n_mean, defl /= n_mean, pitch /= n_mean, seat /= n_mean;
         lg_sim_destroy(sim);
         free(values);
         lgShimmyFit fit;
@@ -374,7 +377,7 @@ static void test_linear_against_time_simulation(void **state)
         /* the tyre's laws (docs/physics.md) at that load: c_alpha 8/rad (the default), L = 0.55 d (1 - 0.55 delta/d),
          * the pneumatic trail a third of a = sqrt(2 R delta - delta^2) */
         double d = 0.76, r = 0.38, a = sqrt(2.0 * r * defl - defl * defl);
-        double trail = 0.08 + (r - defl) * sin(pitch * M_PI / 180.0);
+        double trail = 0.08 + (r - defl) * sin((pitch + seat) * M_PI / 180.0); /* the nose folds forward */
         lgShimmyLinearDef lin = {.inertia_kgm2 = 1.0 + 20.0 * 0.04 * 0.04 + 60.0 * 0.08 * 0.08 + 0.5 * 3.0, .damping_nmsprad = 60.0,
                                  .trail_m = trail, .pneumatic_trail_m = 0.3333 * a, .cornering_npr = 8.0 * n_load,
                                  .relaxation_m = 0.55 * d * (1.0 - 0.55 * defl / d), .speed_mps = speeds[k]};
@@ -389,6 +392,43 @@ static void test_linear_against_time_simulation(void **state)
     }
 }
 
+/* The bending's parameters lg_sim_swivel_modes takes from the bodies, against the HL-20 nose's geometry
+ * by hand (models/hl20.cfg, scenarios/hl20_shimmy.cfg): the axle 1.0 m of strut and 0.45 m of extension
+ * below the root less the stroke, the contact the loaded radius below it; the spin momentum I_p V / (R -
+ * delta); the product S of the 60 kg wheel at the trail and the 20 kg fork at half of it, both behind the
+ * axis at the axle's depth, -(m_w e + m_f e / 2) L_axle (the wheel's and fork's own inertia have no
+ * product between the two axes); the trail with the tilt of the pitch and of the strut's seat on its
+ * deployed stop (the nose folds forward: a negative strut angle moves its bottom aft). */
+static void test_bending_parameters_by_hand(void **state)
+{
+    (void)state;
+    lgError err = {{0}};
+    lgSim *sim = lg_sim_create("scenarios/hl20_shimmy.cfg", NULL, 0, &err);
+    if (!sim)
+        fail_msg("%s", err.message);
+    int nose = lg_test_gear_index(sim, "nose");
+    lgGearState gs;
+    lg_sim_gear_state(sim, nose, &gs);
+    const double tilt_deg = 2.0 + gs.strut_angle_deg;
+    const double v = 60.0, defl = 0.0092, stroke = 0.0372, pitch = 2.0, r = 0.38, e = 0.08;
+    lgSwivelModes m;
+    assert_int_equal(lg_sim_swivel_modes(sim, nose, &(lgSteadyRoll){v, 14650.0, defl, stroke, pitch}, &m), 0);
+    lg_sim_destroy(sim);
+    double l_axle = 1.0 + 0.45 - stroke;
+    print_message("strut %.3f deg on its stop; L_c %.5f m (hand %.5f), H %.4f N m s (hand %.4f), S %.5f kg m^2 (hand %.5f), J %.1f kg m^2, "
+                  "trail %.5f m (hand %.5f)\n",
+                  gs.strut_angle_deg, m.contact_lever_m, l_axle + r - defl, m.spin_momentum_nms, 3.0 * v / (r - defl), m.coupling_kgm2,
+                  -(60.0 * e + 20.0 * e / 2.0) * l_axle, m.bending_inertia_kgm2, m.trail_m,
+                  e + (r - defl) * sin(tilt_deg * M_PI / 180.0));
+    assert_int_equal(m.n_states, 5);
+    ASSERT_NEAR(m.contact_lever_m, l_axle + r - defl, 1e-6);
+    ASSERT_REL(m.spin_momentum_nms, 3.0 * v / (r - defl), 1e-9);
+    ASSERT_REL(m.coupling_kgm2, -(60.0 * e + 20.0 * e / 2.0) * l_axle, 1e-6);
+    ASSERT_REL(m.trail_m, e + (r - defl) * sin(tilt_deg * M_PI / 180.0), 1e-9);
+    /* J at least the bodies' masses at their depths: 150 kg at 0.5 m, 240 + 20 + 60 kg below 1 m */
+    assert_true(m.bending_inertia_kgm2 > 150.0 * 0.25 + 320.0 * 1.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -398,6 +438,7 @@ int main(void)
         cmocka_unit_test(test_out_of_range),
         cmocka_unit_test(test_linearisation_against_time_simulation),
         cmocka_unit_test(test_linear_against_time_simulation),
+        cmocka_unit_test(test_bending_parameters_by_hand),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -53,15 +53,15 @@ static lgShimmyLinearDef hand(const lgSwivelRollDef *r, double stiffness, double
                                .relaxation_m = r->relaxation_m, .speed_mps = r->speed_mps};
 }
 
-/* Each entry within 1e-5 of the largest entry of its row (the rows differ by orders of magnitude). */
-static void assert_matrix_near(const double *num, const double *ref)
+/* n x n: each entry within 1e-5 of the largest entry of its row (the rows differ by orders of magnitude). */
+static void assert_matrix_near(int n, const double *num, const double *ref)
 {
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < n; i++) {
         double scale = 0.0;
-        for (int j = 0; j < 3; j++)
-            scale = fmax(scale, fabs(ref[3 * i + j]));
-        for (int j = 0; j < 3; j++)
-            ASSERT_NEAR(num[3 * i + j], ref[3 * i + j], 1e-5 * scale);
+        for (int j = 0; j < n; j++)
+            scale = fmax(scale, fabs(ref[n * i + j]));
+        for (int j = 0; j < n; j++)
+            ASSERT_NEAR(num[n * i + j], ref[n * i + j], 1e-5 * scale);
     }
 }
 
@@ -79,7 +79,7 @@ static void test_linear_laws_give_the_hand_derived_matrix(void **state)
             print_message("V 20 m/s: A[1][*] = %.6g %.6g %.6g (hand %.6g %.6g %.6g); A[2][*] = %.6g %.6g %.6g "
                           "(hand %.6g %.6g %.6g)\n",
                           a[3], a[4], a[5], b[3], b[4], b[5], a[6], a[7], a[8], b[6], b[7], b[8]);
-        assert_matrix_near(a, b);
+        assert_matrix_near(3, a, b);
         /* and so the eigenvalues */
         lgShimmyMode mn[3], mh[3];
         assert_int_equal(lg_shimmy_matrix_modes(3, a, mn), 0);
@@ -104,14 +104,14 @@ static void test_free_play_and_orifice(void **state)
     lg_swivel_roll_jacobian(&r, a);
     lgShimmyLinearDef h = hand(&r, 0.0, 60.0);
     lg_shimmy_linear_matrix(&h, b);
-    assert_matrix_near(a, b);
+    assert_matrix_near(3, a, b);
     assert_true(a[3] == 0.0); /* no link stiffness at all, not just a small one */
     r = roll(30.0);
     r.swivel.damper_law = lg_swivel_damper_orifice, r.swivel.damper_nms2prad2 = 500.0;
     lg_swivel_roll_jacobian(&r, a);
     h = hand(&r, 2e4, 30.0);
     lg_shimmy_linear_matrix(&h, b);
-    assert_matrix_near(a, b);
+    assert_matrix_near(3, a, b);
 }
 
 /* The rates at a state away from 0 against the equations written out: the swivel's torque balance and
@@ -166,13 +166,7 @@ static void test_bending_gives_the_written_out_matrix(void **state)
     for (int k = 0; k < 5; k++)
         ref[10 + k] = f_row[k];
     ref[15 + 4] = 1.0;
-    for (int row = 0; row < 5; row++) {
-        double scale = 0.0;
-        for (int k = 0; k < 5; k++)
-            scale = fmax(scale, fabs(ref[5 * row + k]));
-        for (int k = 0; k < 5; k++)
-            ASSERT_NEAR(a[5 * row + k], ref[5 * row + k], 1e-5 * scale);
-    }
+    assert_matrix_near(5, a, ref);
     print_message("60 m/s: A[1][*] = %.5g %.5g %.5g %.5g %.5g\n", a[5], a[6], a[7], a[8], a[9]);
 }
 

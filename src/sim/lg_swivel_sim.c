@@ -137,8 +137,18 @@ static double inertia_form(dBodyID b, const dMass *m, lgVec3 u, lgVec3 v)
     return sum;
 }
 
+/* p turned by angle a (rad) about the unit axis through c (Rodrigues). */
+static lgVec3 turned_about(lgVec3 p, lgVec3 c, lgVec3 axis, double a)
+{
+    lgVec3 r = lg_v3_sub(p, c);
+    lgVec3 t = lg_v3_add(lg_v3_add(lg_v3_scale(r, cos(a)), lg_v3_scale(lg_v3_cross(axis, r), sin(a))),
+                         lg_v3_scale(axis, lg_v3_dot(axis, r) * (1.0 - cos(a))));
+    return lg_v3_add(c, t);
+}
+
 /* The strut's lateral bending as the swivel sees it (lg_swivel_roll.h), from the bodies with the oleo at
- * stroke_m: the bodies below the oleo moved along the strut from where they are now. Only a single-bar
+ * stroke_m: the bodies below the oleo moved along the strut from where they are now, the fork and wheel
+ * turned back to the straight roll's swivel angle 0 (a sim built for a kicked run has them turned). Only a single-bar
  * gear whose bending (strut_bending) is lateral: one folding fore-aft; otherwise b->on stays false. */
 static void bending_seen_by_swivel(const lgSim *sim, const lgGear *g, double speed_mps, double deflection_m,
                                    double stroke_m, lgSwivelBendingDef *b)
@@ -147,8 +157,9 @@ static void bending_seen_by_swivel(const lgSim *sim, const lgGear *g, double spe
     *b = (lgSwivelBendingDef){0};
     if (!g->strut_universal || g->stay_lower || !(def->strut_bending_stiffness_nmprad > 0.0))
         return;
-    /* body axes: d the strut (down), the bending axis u with u x d = the airframe's right, f forward */
-    lgVec3 d = lg_body_to_world_dir(sim->airframe, g->strut_dir_b);
+    /* d the strut's own axis (down; it may sit on its deployed stop a little off the airframe's), the
+     * bending axis u with u x d = the airframe's right, f forward */
+    lgVec3 d = lg_body_to_world_dir(g->strut, g->strut_dir_b);
     lgVec3 right = lg_body_to_world_dir(sim->airframe, lg_v3(0, 1, 0));
     lgVec3 fwd = lg_body_to_world_dir(sim->airframe, lg_v3(1, 0, 0));
     lgVec3 u = lg_v3_unit(lg_v3_cross(d, right));
@@ -169,6 +180,8 @@ static void bending_seen_by_swivel(const lgSim *sim, const lgGear *g, double spe
         lgVec3 r = lg_v3_ode(dBodyGetPosition(bodies[k]));
         if (bodies[k] != g->strut)
             r = lg_v3_add(r, shift);
+        if (bodies[k] == g->fork || bodies[k] == g->wheel) /* + swivel turns the heading right, about d */
+            r = turned_about(r, pivot, d, -dJointGetHingeAngle(g->swivel));
         /* the body's speed per unit bending rate and per unit swivel rate (the fork and wheel only) */
         lgVec3 per_bend = lg_v3_cross(u, lg_v3_sub(r, root));
         b->inertia_kgm2 += m.mass * lg_v3_dot(per_bend, per_bend) + inertia_form(bodies[k], &m, u, u);
@@ -188,11 +201,13 @@ static void bending_seen_by_swivel(const lgSim *sim, const lgGear *g, double spe
     b->on = true;
 }
 
-/* The swivel axis's fore-aft tilt from the surface normal (rad, + bottom forward): the strut's own in body
- * axes plus the airframe's pitch. */
-static double swivel_tilt_rad(const lgGear *g, double pitch_deg)
+/* The swivel axis's fore-aft tilt from the surface normal (rad, + bottom forward): the strut's own axis
+ * in the airframe's axes (its build direction and where it sits on its deployed stop) plus the
+ * airframe's pitch. */
+static double swivel_tilt_rad(const lgSim *sim, const lgGear *g, double pitch_deg)
 {
-    return atan2(g->strut_dir_b.x, g->strut_dir_b.z) + pitch_deg * DEG;
+    lgVec3 d = lg_world_to_body_dir(sim->airframe, lg_body_to_world_dir(g->strut, g->strut_dir_b));
+    return atan2(d.x, d.z) + pitch_deg * DEG;
 }
 
 int lg_sim_swivel_modes(const lgSim *sim, int gear_index, const lgSteadyRoll *roll, lgSwivelModes *out)
@@ -216,7 +231,7 @@ int lg_sim_swivel_modes(const lgSim *sim, int gear_index, const lgSteadyRoll *ro
         .inertia_kgm2 = lg_swivel_inertia_kgm2(g),
         /* the side force's arm about the tilted axis and the contact point's speed across it per unit
          * swivel rate: the axle's trail plus the rolling radius times the tilt */
-        .trail_m = st->trail_m + (g->tyre.radius_m - deflection_m) * sin(swivel_tilt_rad(gear, roll->pitch_deg)),
+        .trail_m = st->trail_m + (g->tyre.radius_m - deflection_m) * sin(swivel_tilt_rad(sim, gear, roll->pitch_deg)),
         .normal_n = normal_n,
         .deflection_m = deflection_m,
         .relaxation_m = lg_tyre_relaxation_length_m(&limits, &g->tyre, deflection_m),
